@@ -2,6 +2,7 @@
  * irregularity (paper 001, Sections 2-4): time history, steady curving,
  * the list of states, and the linear hunting mode. */
 #include "cli.h"
+#include "cli_carrow.h"
 #include "cli_tt.h"
 #include "ld_error.h"
 #include "ld_ss.h"
@@ -143,104 +144,17 @@ static int on_option(cli *c, int opt, const char *arg, void *user)
     return 0;
 }
 
-/* One car's columns after t: the first per-wheel four are the original
- * interface, the others (issue #11) follow H1..H4 and the bodies. */
-enum { NWQ = 8, NCAR = 12 + 4 * 4 * 2 + 4 + 6 + 4 * 4 * 2 + 1, NCOL = 1 + NCAR };
-static const char *const wq[NWQ] = {"Y", "Q", "YQ", "dQQ", "Tx", "Ty", "rail", "delta"};
-
-typedef char colname[40];
-
-/* Car columns with prefix pre ("" for car 1, "car<k>_" for the others). */
-static void car_columns(const char *pre, colname *names)
-{
-    static const char *const head[] = {"s",        "curvature", "cant",      "w1",
-                                       "ws1_y",    "ws2_y",     "ws3_y",     "ws4_y",
-                                       "bogie1_ay", "bogie2_ay", "body1_ay", "body2_ay", NULL};
-    static const char *const rel[6] = {"body_y", "body_roll", "bogie1_y", "bogie1_roll",
-                                       "bogie2_y", "bogie2_roll"};
-    size_t n = 0;
-    for (; head[n]; n++)
-        snprintf(names[n], sizeof *names, "%s%s", pre, head[n]);
-    for (int part = 0; part < 2; part++) {
-        for (int k = 0; k < 4; k++)
-            for (int j = part * 4; j < part * 4 + 4; j++)
-                for (int w = 0; w < 2; w++)
-                    snprintf(names[n++], sizeof *names, "%s%s%d%c", pre, wq[j], k + 1,
-                             w ? 'R' : 'L');
-        if (part == 0) {
-            for (int k = 0; k < 4; k++)
-                snprintf(names[n++], sizeof *names, "%sH%d", pre, k + 1);
-            for (int i = 0; i < 6; i++)
-                snprintf(names[n++], sizeof *names, "%s%s", pre, rel[i]);
-        }
-    }
-    snprintf(names[n], sizeof *names, "%sflags", pre);
-}
+enum { NCAR = CLI_CAR_NCOL, NCOL = 1 + NCAR };
 
 static void columns(FILE *f)
 {
-    colname names[NCOL];
+    cli_colname names[NCOL];
     const char *cols[NCOL];
     snprintf(names[0], sizeof *names, "t");
-    car_columns("", names + 1);
+    cli_car_names("", names + 1);
     for (size_t i = 0; i < NCOL; i++)
         cols[i] = names[i];
     ld_tsv_columns(f, cols, NCOL);
-}
-
-/* One car's NCAR values of a row (after t). */
-static void car_row(const ld_vehicle_sample *s, double *row)
-{
-    size_t n = 0;
-    double head[4] = {s->s, s->curvature, s->cant, s->w1};
-    for (int i = 0; i < 4; i++)
-        row[n++] = head[i];
-    for (int k = 0; k < 4; k++)
-        row[n++] = s->ws_y[k];
-    for (int j = 0; j < 2; j++)
-        row[n++] = s->bogie_ay[j];
-    for (int j = 0; j < 2; j++)
-        row[n++] = s->body_ay[j];
-    unsigned all = 0;
-    for (int part = 0; part < 2; part++) {
-        for (int k = 0; k < 4; k++) {
-            const double *v[NWQ] = {s->Y[k],  s->Q[k],  s->YQ[k],     s->dQQ[k],
-                                    s->Fx[k], s->Fs[k], s->rail_u[k], s->delta[k]};
-            for (int j = part * 4; j < part * 4 + 4; j++)
-                for (int w = 0; w < 2; w++)
-                    row[n++] = v[j][w];
-            all |= s->flags[k][0] | s->flags[k][1];
-        }
-        if (part == 0) {
-            for (int k = 0; k < 4; k++)
-                row[n++] = s->H[k];
-            for (int b = 0; b < 3; b++) {
-                row[n++] = s->rel_y[b];
-                row[n++] = s->rel_roll[b];
-            }
-        }
-    }
-    row[n] = all;
-}
-
-/* One stderr line when a safety flag of a wheel comes on (ld_vehicle.h):
- * results, not failures; the run goes on. */
-static void report_flags(const ld_vehicle_sample *s, const char *car, unsigned was[4][2])
-{
-    static const char *const why[3] = {"wheel lifted (Q = 0)", "Y/Q above Nadal's limit",
-                                       "track-shifting force H above Prud'homme's 10 + P/3 kN"};
-    for (int k = 0; k < 4; k++)
-        for (int w = 0; w < 2; w++) {
-            unsigned on = s->flags[k][w] & ~was[k][w];
-            for (int b = 0; b < 3; b++)
-                if (on & (1u << b))
-                    fprintf(stderr,
-                            "simulate: flag at t = %.4f s, s = %.3f m, %swheel %d%c: %s (Y/Q %.3g, "
-                            "Q %.0f N, H %.0f N, contact angle %.1f deg)\n",
-                            s->t, s->s, car, k + 1, w ? 'R' : 'L', why[b], s->YQ[k][w], s->Q[k][w],
-                            s->H[k], s->delta[k][w] * 180 / M_PI);
-            was[k][w] = s->flags[k][w];
-        }
 }
 
 typedef struct {
@@ -275,9 +189,9 @@ static int on_sample(const ld_vehicle_sample *s, void *user)
 {
     history *h = user;
     double row[NCOL] = {s->t};
-    car_row(s, row + 1);
+    cli_car_row(s, row + 1);
     ld_tsv_row(h->f, row, NCOL);
-    report_flags(s, "", h->was[0]);
+    cli_car_report_flags(s, "", h->was[0]);
     if (h->progress)
         progress(h, s->t);
     return 0;
@@ -416,10 +330,10 @@ static int on_train_sample(const ld_train_sample *s, void *user)
     h->row[n++] = s->t;
     for (size_t k = 0; k < s->ncars; k++, n += NCAR) {
         char car[32] = "";
-        car_row(&s->car[k], h->row + n);
+        cli_car_row(&s->car[k], h->row + n);
         if (k)
             snprintf(car, sizeof car, "car %zu, ", k + 1);
-        report_flags(&s->car[k], car, h->was[k]);
+        cli_car_report_flags(&s->car[k], car, h->was[k]);
     }
     for (size_t j = 0; j + 1 < s->ncars; j++)
         for (int i = 0; i < 3; i++)
@@ -435,7 +349,7 @@ static int on_train_sample(const ld_train_sample *s, void *user)
 static int train_columns(FILE *f, size_t ncars, size_t *ncol)
 {
     size_t n = 1 + ncars * NCAR + 3 * (ncars - 1);
-    colname *names = calloc(n, sizeof *names);
+    cli_colname *names = calloc(n, sizeof *names);
     const char **cols = calloc(n, sizeof *cols);
     if (!names || !cols) {
         free(names);
@@ -448,7 +362,7 @@ static int train_columns(FILE *f, size_t ncars, size_t *ncol)
         char pre[24] = "";
         if (k)
             snprintf(pre, sizeof pre, "car%zu_", k + 1);
-        car_columns(pre, names + c);
+        cli_car_names(pre, names + c);
     }
     for (size_t j = 0; j + 1 < ncars; j++)
         for (int i = 0; i < 3; i++)
