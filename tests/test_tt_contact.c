@@ -42,6 +42,15 @@ static void rig_up(rig *r, const char *const *sets)
     assert_non_null(r->c);
 }
 
+/* One exchange step, which must succeed. */
+static void step_ok(ld_ttc *c)
+{
+    if (ld_ttc_step(c)) {
+        print_error("%s\n", ld_error_message());
+        fail();
+    }
+}
+
 static void rig_down(rig *r)
 {
     ld_ttc_free(r->c);
@@ -261,10 +270,7 @@ static void standing(void **state)
                 }
         }
         if (step < 2000)
-            if (ld_ttc_step(r.c)) {
-                print_error("%s\n", ld_error_message());
-                fail();
-            }
+            step_ok(r.c);
     }
     printf("standing: rail deflection %.4g mm under Q0 %.6g N, Y0 %.5g N; over 0.2 s at 5 km/h "
            "max |w - w_static|/w_static %.2e, |Q - Q0|/Q0 %.2e, |Y - Y0|/Q0 %.2e\n", 1e3 * w0, Q0,
@@ -441,10 +447,7 @@ static void flange_run(double H, const char *hkey, flange_rec *fr, double *Q0, d
     ld_vehicle_sample prev, smp;
     assert_int_equal(ld_ttc_sample(r.c, &prev, NULL), 0);
     for (int i = 1; i <= FL_NWIN * win; i++) {
-        if (ld_ttc_step(r.c)) {
-            print_error("%s\n", ld_error_message());
-            fail();
-        }
+        step_ok(r.c);
         assert_int_equal(ld_ttc_sample(r.c, &smp, NULL), 0);
         int wdx = (i - 1) / win;
         for (int k = 0; k < 4; k++) {
@@ -509,6 +512,91 @@ static void flange_curve(void **state)
     assert_true(d[1][0] < 0.01 * Q0 && d[1][1] < 0.01 * Q0 && d[1][2] < 0.01 * gap);
 }
 
+/* Rigid ground beyond the ends: the car on the default ballasted track cut
+ * to 24 m (the car's axles span 19 m), straight and smooth, at 160 km/h
+ * from its leading axle 3 m before the structure (beyond the ends'
+ * influence: 0.05 of the end's) to its last one 1 m past the far end, at
+ * H = 2e-4, 1e-4 and 5e-5 s.  No irregularity, so Q - Q0 is the ends'
+ * transients and the ripple of the wheels crossing the rail's elements and
+ * supports.  Asserted: the wheel loads stay within 5 % of Q0 at every H
+ * (measured: printed; a level ground at the end's static deflection gave
+ * 9.7 %), and the run converges as H is halved: the 2 ms
+ * means of every wheel's Q (trapezoid rule over every step; single samples
+ * carry the 1 kHz contact ripple that H = 1e-4 s does not resolve, see
+ * step_halving) differ by at least 1.8 times less from 1e-4 to 5e-5 s than
+ * from 2e-4 to 1e-4 s, and by less than 0.5 % of Q0. */
+enum { ENDS_WIN_MS = 2, ENDS_NWIN = 600 };
+typedef struct {
+    size_t n;
+    double Q[ENDS_NWIN][4][2];
+} ends_rec;
+
+static void ends_run(double H, const char *hkey, ends_rec *e, double *worst, double *where,
+                     double *Q0)
+{
+    const char *sets[] = {"run.speed_kmh=160", "structure.length=24", hkey, NULL};
+    rig r;
+    rig_up(&r, sets);
+    double V = ld_params_num(r.p, "run.speed_kmh") / 3.6, s0 = -3;
+    double s_end = 24 + ld_vehicle_axle_offset(r.m, 3) + 1;
+    int win = (int)lround(ENDS_WIN_MS * 1e-3 / H);
+    int nwin = (int)ceil((s_end - s0) / V / (ENDS_WIN_MS * 1e-3));
+    assert_true(nwin <= ENDS_NWIN);
+    double *x = calloc(ld_ttc_nstate(r.c), sizeof *x);
+    assert_int_equal(ld_ttc_init(r.c, s0, x, 1), 0);
+    free(x);
+    *Q0 = (ld_params_num(r.p, "body.mass") / 8 + ld_params_num(r.p, "bogie.mass") / 4 +
+           ld_params_num(r.p, "wheelset.mass") / 2) * 9.80665;
+    *worst = 0;
+    memset(e, 0, sizeof *e);
+    e->n = (size_t)nwin;
+    ld_vehicle_sample prev, smp;
+    ld_vflex_wheel w[4][2];
+    assert_int_equal(ld_ttc_sample(r.c, &prev, NULL), 0);
+    for (int i = 1; i <= nwin * win; i++) {
+        step_ok(r.c);
+        assert_int_equal(ld_ttc_sample(r.c, &smp, w), 0);
+        for (int k = 0; k < 4; k++)
+            for (int j = 0; j < 2; j++) {
+                double d = fabs(smp.Q[k][j] - *Q0) / *Q0;
+                e->Q[(i - 1) / win][k][j] += 0.5 * (prev.Q[k][j] + smp.Q[k][j]) / win;
+                if (d > *worst) {
+                    *worst = d;
+                    *where = w[k][j].s;
+                }
+            }
+        prev = smp;
+    }
+    rig_down(&r);
+}
+
+static void ends(void **state)
+{
+    (void)state;
+    static const double H[3] = {2e-4, 1e-4, 5e-5};
+    static const char *const hs[] = {"integrator.track_dt=2e-4", "integrator.track_dt=1e-4",
+                                     "integrator.track_dt=5e-5"};
+    static ends_rec rec[3];
+    double worst[3], where[3], Q0 = 0, e[2] = {0, 0};
+    for (int h = 0; h < 3; h++) {
+        ends_run(H[h], hs[h], &rec[h], &worst[h], &where[h], &Q0);
+        printf("ends, H = %.3g s: wheel loads within %.3f %% of Q0 (largest at x = %.3f m)\n", H[h],
+               100 * worst[h], where[h]);
+        assert_true(worst[h] < 0.05);
+    }
+    for (int h = 0; h < 2; h++) {
+        assert_int_equal(rec[h].n, rec[h + 1].n);
+        for (size_t j = 0; j < rec[h].n; j++)
+            for (int k = 0; k < 4; k++)
+                for (int i = 0; i < 2; i++)
+                    e[h] = fmax(e[h], fabs(rec[h].Q[j][k][i] - rec[h + 1].Q[j][k][i]));
+    }
+    printf("ends, step halving of the 2 ms means of Q: max |dQ| %.4g N (2e-4 / 1e-4 s), %.4g N "
+           "(1e-4 / 5e-5 s), ratio %.3g; %.3f %% of Q0\n", e[0], e[1], e[0] / e[1], 100 * e[1] / Q0);
+    assert_true(e[0] > 1.8 * e[1]);
+    assert_true(e[1] < 0.005 * Q0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -517,6 +605,7 @@ int main(void)
         cmocka_unit_test(rigid_limit),
         cmocka_unit_test(step_halving),
         cmocka_unit_test(flange_curve),
+        cmocka_unit_test(ends),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

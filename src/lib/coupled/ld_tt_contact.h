@@ -12,6 +12,17 @@
  * and the track takes one step of integrator.second_order (Wilson-theta by
  * default) to t_n + H with them.  The track matrices do not change (no
  * wheel mass is added to them), so they are factored once.
+ * Ends: wheels before x = 0 or after x = L run on rigid ground at the
+ * structure's end (as the seed mode, ld_tt.h): level with the end's static
+ * deflection when that wheel is there (entering) or with the end as the
+ * wheel left it, continuous in level and slope with the rail the wheel saw
+ * (ld_tt_contact.c, rail_at, says why and how); their forces do not go on
+ * the structure, which carries instead each such wheel's static forces at
+ * the end times the end's influence line at the wheel's distance (as the
+ * seed mode).  So a car can start anywhere before, on or after the
+ * structure and roll onto and off it (for a clean start, 3 m or more before
+ * it: a start near an end starts the structure at rest under loads that
+ * move).
  * Accuracy: step-halving of H, tests/test_tt_contact.c (numbers in the
  * README's coupling section).  Allocation-free after ld_ttc_alloc. */
 #ifndef LD_TT_CONTACT_H
@@ -30,7 +41,7 @@ ld_ttc *ld_ttc_alloc(const ld_params *p, const ld_vehicle *m, ld_structure *s);
 void ld_ttc_free(ld_ttc *c);
 
 /* Starts at t = 0 with the leading axle at path position s0 (= structure
- * x), vehicle state x0 (ld_ttc_nstate values; NULL: at rest, centred;
+ * x; any value, the ends above), vehicle state x0 (ld_ttc_nstate values; NULL: at rest, centred;
  * its wheelset bounce and roll are offsets from the seat, ld_vflex_seat).
  * loaded = 1: the rails' reference (ld_vflex_set_reference) is the track's
  * static deflection under the car at rest, centred (the contact table
@@ -39,8 +50,7 @@ void ld_ttc_free(ld_ttc *c);
  * the forces depend on the rails); loaded = 0: the unloaded track,
  * reference zero (the car settles onto it). */
 int ld_ttc_init(ld_ttc *c, double s0, const double *x0, int loaded);
-/* One exchange step H.  LD_EINPUT when a wheel would leave the structure,
- * LD_EDERAIL, LD_ENUMERIC. */
+/* One exchange step H.  LD_EDERAIL, LD_ENUMERIC. */
 int ld_ttc_step(ld_ttc *c);
 
 size_t ld_ttc_nstate(const ld_ttc *c);

@@ -55,7 +55,7 @@ int vflex_contact(ld_vflex *f, int k, double t, double s, const vc_input *in, co
                     .z = e[0], .roll = e[1], .psi = in->psi, .psidot = in->psidot};
     for (int i = 0; i < 2; i++) {
         double R[6];
-        int rc = f->rail(f->user, i, s, t, R);
+        int rc = f->rail(f->user, k, i, s, t, R);
         if (rc)
             return rc;
         ci.rail_v[i] = R[0];
@@ -173,7 +173,7 @@ int ld_vflex_set_reference(ld_vflex *f, double t)
         double s = f->c.s0 + m->V * t - m->xa[k];
         for (int i = 0; i < 2; i++) {
             double R[6];
-            int rc = f->rail(f->user, i, s, t, R);
+            int rc = f->rail(f->user, k, i, s, t, R);
             if (rc)
                 return rc;
             /* the centred wheel's contact point (ycp = 0) */
@@ -191,7 +191,7 @@ int ld_vflex_seat(ld_vflex *f, double t, double *x)
         double s = f->c.s0 + m->V * t - m->xa[k], h[2];
         for (int i = 0; i < 2; i++) {
             double R[6];
-            int rc = f->rail(f->user, i, s, t, R);
+            int rc = f->rail(f->user, k, i, s, t, R);
             if (rc)
                 return rc;
             /* the lateral irregularity is not subtracted: the seat is for a start on a

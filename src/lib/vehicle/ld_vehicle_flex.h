@@ -28,11 +28,12 @@
 #include "ld_vehicle.h"
 #include <stddef.h>
 
-/* The rail under wheel `side` (0 left, 1 right, as ld_wrgeom.h) at path
- * position s and time t: r[0] lateral displacement (m, + left), r[1]
+/* The rail under wheel `side` (0 left, 1 right, as ld_wrgeom.h) of
+ * wheelset `axle` (0 .. 3) at path position s and time t: r[0] lateral displacement (m, + left), r[1]
  * vertical (m, + down, like the structure's W), r[2] roll (rad), r[3..5]
  * their rates at the material point.  0 ok, else an ld_error() code. */
-typedef int (*ld_vflex_rail_fn)(void *user, int side, double s, double t, double r[6]);
+typedef int (*ld_vflex_rail_fn)(void *user, int axle, int side, double s, double t,
+                                double r[6]);
 
 /* What wheel (k, side) puts on its rail, from the last evaluation. */
 typedef struct {
