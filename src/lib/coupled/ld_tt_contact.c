@@ -4,6 +4,7 @@
 #include "ld_error.h"
 #include "ld_integ2.h"
 #include "ld_structure_twist.h"
+#include "ld_tt_window.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -42,6 +43,7 @@ struct ld_ttc {
     /* the end x = 0's dynamic deflection (its mean vertical displacement less
      * end_static()) at the last two exchanges */
     double dyn[2];
+    ld_ttw *win; /* moving window (ld_tt_window.h), NULL: a structure from s = 0 */
 };
 
 static int rail_of(int side)
@@ -50,11 +52,12 @@ static int rail_of(int side)
 }
 
 /* The structure's coordinate x of path position s (the structure starts at
- * s = 0), and whether x is on the structure. */
+ * s = its origin: 0, or where a moving window is now), and whether x is on
+ * the structure. */
 static int track_x(const struct ld_ttc *c, double s, double *x)
 {
-    *x = s;
-    return s >= 0 && s <= c->L;
+    *x = s - ld_structure_origin(c->s);
+    return *x >= 0 && *x <= c->L;
 }
 
 /* The extrapolated track state at the point, u_n + tau v_n, and its rate.
@@ -365,6 +368,7 @@ void ld_ttc_free(ld_ttc *c)
     for (size_t q = 0; c->car && q < c->ncars; q++)
         ld_vflex_free(c->car[q].f);
     ld_so_free(c->so);
+    ld_ttw_free(c->win);
     for (int e = 0; e < 2; e++)
         for (int dir = 0; dir < 2; dir++)
             free(c->infl[e][dir]);
@@ -442,7 +446,8 @@ static int ground(ld_ttc *c, size_t n)
                 for (int pass = 0; pass < 1 + (e == 0); pass++) {
                     ttcar *car = &c->car[q];
                     double xe = e ? c->L : 0, xw = xe + pass * dx;
-                    double s0 = xw + car->off + ld_vehicle_axle_offset(car->m, k);
+                    double s0 = ld_structure_origin(c->s) + xw + car->off +
+                                ld_vehicle_axle_offset(car->m, k);
                     memset(c->ust, 0, n * sizeof *c->ust);
                     static_load(c, s0, c->ust);
                     int rc = ld_structure_static(c->s, c->ust);
@@ -473,12 +478,33 @@ static int ground(ld_ttc *c, size_t n)
     return LD_OK;
 }
 
+/* The path position of the car's centre (midway between its end axles) at t. */
+static double centre(const ld_ttc *c, double t)
+{
+    const ttcar *car = &c->car[0];
+    return c->s0 + ld_vehicle_speed(car->m) * t - ld_vehicle_axle_offset(car->m, 3) / 2;
+}
+
+int ld_ttc_set_window(ld_ttc *c, int on)
+{
+    ld_ttw_free(c->win);
+    c->win = NULL;
+    return on ? ld_ttw_alloc(c->s, &c->win) : LD_OK;
+}
+
+size_t ld_ttc_window_shifts(const ld_ttc *c)
+{
+    return c->win ? ld_ttw_shifts(c->win) : 0;
+}
+
 int ld_ttc_init(ld_ttc *c, double s0, const double *x0, int loaded)
 {
     size_t n = ld_structure_ndof(c->s);
     int rc;
     c->s0 = s0;
     c->t = c->tn = 0;
+    if (c->win)
+        ld_ttw_place(c->win, centre(c, 0));
     memset(c->zero, 0, n * sizeof *c->zero);
     c->u = c->v = c->zero;
     c->dyn[0] = c->dyn[1] = 0;
@@ -534,6 +560,8 @@ int ld_ttc_step(ld_ttc *c)
 {
     double t1 = c->tn + c->H;
     int rc;
+    if (c->win)
+        ld_ttw_follow(c->win, c->so, centre(c, c->tn));
     /* every car over [tn, t1] on the rails extrapolated from tn, its forces
      * at t1; then the track to t1 under them */
     for (size_t q = 0; q < c->ncars; q++) {

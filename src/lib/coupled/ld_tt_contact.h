@@ -50,6 +50,13 @@ void ld_ttc_free(ld_ttc *c);
  * the forces depend on the rails); loaded = 0: the unloaded track,
  * reference zero (the car settles onto it). */
 int ld_ttc_init(ld_ttc *c, double s0, const double *x0, int loaded);
+/* A moving track window (ld_tt_window.h) on (before ld_ttc_init; the
+ * structure's origin follows the car, init places it with the car centred)
+ * or off; LD_ENOMEM, LD_EINPUT (a structure not longer than its period).
+ * One car. */
+int ld_ttc_set_window(ld_ttc *c, int on);
+/* Shifts of the window since init (0 without one). */
+size_t ld_ttc_window_shifts(const ld_ttc *c);
 /* One exchange step H.  LD_EDERAIL, LD_ENUMERIC. */
 int ld_ttc_step(ld_ttc *c);
 

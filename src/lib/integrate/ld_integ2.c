@@ -102,6 +102,17 @@ void ld_so_set(ld_so *w, size_t i, double u, double v, double a)
     w->a[i] = a;
 }
 
+void ld_so_remap(ld_so *w, const size_t *from)
+{
+    double *vec[] = {w->u, w->v, w->a, w->f0};
+    for (size_t k = 0; k < sizeof vec / sizeof *vec; k++) {
+        double *x = vec[k];
+        for (size_t i = 0; i < w->n; i++)
+            w->y[i] = from[i] == (size_t)-1 ? 0 : x[from[i]];
+        memcpy(x, w->y, w->n * sizeof *x);
+    }
+}
+
 double ld_so_time(const ld_so *w)
 {
     return w->t;

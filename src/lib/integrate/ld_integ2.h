@@ -71,6 +71,11 @@ void ld_so_invalidate(ld_so *w);
  * prescribed unknown set to its exact values after each step). */
 void ld_so_set(ld_so *w, size_t i, double u, double v, double a);
 
+/* Renumbers the state: unknown i takes the displacement, velocity,
+ * acceleration and last load of unknown from[i], zero where from[i] is
+ * (size_t)-1 (a moving structure window, ld_structure_window_map). */
+void ld_so_remap(ld_so *w, const size_t *from);
+
 double ld_so_time(const ld_so *w);
 const double *ld_so_u(const ld_so *w);
 const double *ld_so_v(const ld_so *w);

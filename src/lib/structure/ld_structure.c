@@ -463,7 +463,7 @@ void ld_structure_shape(const ld_structure *s, double x, int rail, int dir, int 
     size_t e = q <= 0 ? 0 : (size_t)q;
     if (e + 1 >= s->nnode)
         e = s->nnode - 2;
-    double t = x / h - (double)e; /* 0..1 in element e */
+    double t = q - (double)e; /* 0..1 in element e */
     int cd = dir == LD_DIR_VERTICAL ? RW : RV, cr = dir == LD_DIR_VERTICAL ? RSW : RSV;
     size_t b0 = s->rail0[e] + (size_t)(RAIL_DOFS * rail), b1 = s->rail0[e + 1] + (size_t)(RAIL_DOFS * rail);
     idx[0] = b0 + (size_t)cd;

@@ -108,4 +108,23 @@ int ld_structure_modes(const ld_structure *s, double f_max, double *freq, size_t
 void ld_structure_system(ld_structure *s, int (*load)(void *ctx, double t, double *f), void *ctx,
                          ld_so_system *sys);
 
+/* Moving window (sweep's long runs on a flexible track): the structure is
+ * a window of fixed length whose node 0 sits at path position origin
+ * (default 0).  Every x above is the structure's own, 0 .. length; a user
+ * that follows the vehicle's path position s takes x = s - origin (the
+ * contact coupling does, ld_tt_contact.c track_x).  The window moves along by whole periods, one support spacing
+ * (ballasted) or one slab (slab track: fasteners_per_slab spacings), so
+ * that a uniform structure maps onto itself: after a shift the model's
+ * matrices are unchanged, only the unknowns are renumbered.  The numbering
+ * is periodic: from[i] = i + D for every unknown kept (D the unknowns of one
+ * period, tests/test_tt_window.c checks it). */
+double ld_structure_origin(const ld_structure *s);
+void ld_structure_set_origin(ld_structure *s, double x0);
+double ld_structure_period(const ld_structure *s);  /* m */
+size_t ld_structure_period_nodes(const ld_structure *s);
+/* For a shift by one period: from[i] (ndof entries) is the unknown whose
+ * value unknown i takes, (size_t)-1 for the fresh period in front (and for
+ * fixed unknowns).  LD_EINPUT when the window is not longer than a period. */
+int ld_structure_window_map(const ld_structure *s, size_t *from);
+
 #endif

@@ -17,6 +17,7 @@ struct ld_structure {
     int ends; /* 0 semi-infinite, 1 free, 2 clamped */
     size_t nspan, eps, nnode, ndof, kd;
     double a, h, L, gauge;
+    double x0; /* origin: the path position of node 0 (ld_structure_window.c) */
     /* rail */
     double E, G, mr, A, Iv, Il, J, Ip;
     /* supports */
