@@ -163,9 +163,25 @@ static double Q0_of(const rec *r)
     return r->Q[0][0][0];
 }
 
+static int rigid_put(const ld_vehicle_sample *smp, void *user)
+{
+    rec *r = user;
+    size_t j = r->n++;
+    assert_true(j < NS);
+    for (int a = 0; a < 4; a++) {
+        r->y[j][a] = smp->ws_y[a];
+        for (int b = 0; b < 2; b++) {
+            r->Q[j][a][b] = smp->Q[a][b];
+            r->z[j][a][b] = 0;
+        }
+    }
+    return 0;
+}
+
 /* The car (leading axle at s0, centred and at rest on the loaded track) over
  * nsteps exchange steps, every step recorded. */
-static void drive(const char *const *sets, double len, int window, double s0, int nsteps, rec *out)
+static void drive(const char *const *sets, double len, int window, double s0, int nsteps, rec *out,
+                  int like)
 {
     char lkey[64];
     snprintf(lkey, sizeof lkey, "structure.length=%g", len);
@@ -183,6 +199,10 @@ static void drive(const char *const *sets, double len, int window, double s0, in
     ld_ttc *c = ld_ttc_alloc(p, m, s);
     assert_non_null(c);
     assert_int_equal(ld_ttc_set_window(c, window), LD_OK);
+    /* like for like with the rigid-track model (test_tt_contact.c's rigid
+     * limit): the wheelsets' roll inertia 100 times smaller */
+    if (like)
+        ld_vflex_set_roll_inertia(ld_ttc_vehicle(c), ld_params_num(p, "wheelset.yaw_inertia") / 100);
     assert_int_equal(ld_ttc_init(c, s0, NULL, 1), LD_OK);
     out->n = out->nshift = 0;
     for (int i = 0; i <= nsteps; i++) {
@@ -209,6 +229,14 @@ static void drive(const char *const *sets, double len, int window, double s0, in
             out->shift_at[out->nshift++] = out->n;
     }
     out->shifts = ld_ttc_window_shifts(c);
+    if (like) {
+        /* the rigid-track model over the same run into out[1] */
+        rec *rg = out + 1;
+        ld_vehicle_run_opts o = {.t_end = nsteps * ld_ttc_step_size(c) + 1e-9,
+                                 .rate_hz = 1 / ld_ttc_step_size(c), .s0 = s0, .x0 = NULL};
+        rg->n = rg->nshift = 0;
+        assert_int_equal(ld_vehicle_run(m, &o, rigid_put, rg, NULL), LD_OK);
+    }
     ld_ttc_free(c);
     ld_structure_free(s);
     ld_vehicle_free(m);
@@ -237,9 +265,11 @@ static gap compare(const rec *a, const rec *b)
 static void report(const char *what, const gap *g, double Q0)
 {
     printf("%s: ws lateral %.3g m (%.3g %% of %.3g m), wheel load %.3g N (%.3g %% of Q0 %.6g N, "
-           "%.3g %% of its swing %.4g N), rail under the wheels %.3g m (%.3g %% of %.4g m)\n",
-           what, g->y, 100 * g->y / g->yr, g->yr, g->Q, 100 * g->Q / Q0, Q0, 100 * g->Q / g->Qr,
-           g->Qr, g->z, 100 * g->z / g->zr, g->zr);
+           "%.3g %% of its swing %.4g N)", what, g->y, 100 * g->y / g->yr, g->yr, g->Q,
+           100 * g->Q / Q0, Q0, 100 * g->Q / g->Qr, g->Qr);
+    if (g->zr > 0)
+        printf(", rail under the wheels %.3g m (%.3g %% of %.4g m)", g->z, 100 * g->z / g->zr, g->zr);
+    printf("\n");
 }
 
 /* The change of a record over each step, at the steps with a shift and at
@@ -272,9 +302,9 @@ static void independence(void **state)
     static const char *const sets[] = {RUN, NULL};
     static rec fixed, win, wide;
     int nsteps = 5000;
-    drive(sets, 48, 1, 40, nsteps, &win);
-    drive(sets, 72, 1, 40, nsteps, &wide);
-    drive(sets, 96, 0, 40, nsteps, &fixed);
+    drive(sets, 48, 1, 40, nsteps, &win, 0);
+    drive(sets, 72, 1, 40, nsteps, &wide, 0);
+    drive(sets, 96, 0, 40, nsteps, &fixed, 0);
     double Q0 = Q0_of(&fixed);
     gap gf = compare(&win, &fixed), gw = compare(&win, &wide), gl = compare(&wide, &fixed);
     printf("window 48 m: %zu shifts; 72 m: %zu\n", win.shifts, wide.shifts);
@@ -301,11 +331,44 @@ static void independence(void **state)
     assert_true(dq[1] <= dq[0] && dz[1] <= dz[0]);
 }
 
+/* The rigid limit over many shifts: the structure 1e4 times stiffer
+ * (test_tt_contact.c's keys) carries the car as the rigid-track model does,
+ * like for like (primary.cz = 0 in both, the contact mode's roll inertia
+ * 100 times smaller), 0.5 s at 100 km/h onto the 5 Hz sine (test_tt_contact's
+ * run) in a 36 m window, 23 shifts.  Longer like-for-like runs are not a
+ * check: without the primary dampers the contact mode's wheel loads on the
+ * stiffened track carry an oscillation that grows (the difference from the
+ * rigid model: 70 N at 0.5 s, 1.3 kN at 0.8 s; the same, to all digits
+ * printed, on a 96 m fixed structure, so not the window's). */
+static void rigid_limit(void **state)
+{
+    (void)state;
+    static const char *const sets[] = {
+        "structure.type=ballasted", "run.speed_kmh=100", "irregularity.type=sine",
+        "irregularity.frequency_hz=5", "irregularity.amplitude_pp=0.006",
+        "irregularity.start=40.5", "irregularity.ramp_length=2", "track.rail_ky=4e9",
+        "integrator.rtol=1e-8", "integrator.atol=1e-11", "structure.rail_Iv=3.217e-1",
+        "structure.rail_Il=5.24e-2", "structure.rail_J=2.47e-2", "structure.pad_kv=6.5e11",
+        "structure.pad_kl=1.5e11", "structure.pad_kx=2e11", "structure.pad_kt=1e9",
+        "structure.ballast_kv=4.953e11", "structure.ballast_kl=5e11", "primary.cz=0", NULL};
+    static rec two[2];
+    drive(sets, 36, 1, 40, 5000, two, 1);
+    double Q0 = two[1].Q[0][3][0];
+    gap g = compare(&two[0], &two[1]);
+    printf("rigid limit, 36 m window, %zu shifts: ", two[0].shifts);
+    report("against the rigid-track model", &g, Q0);
+    assert_true(two[0].shifts >= 20);
+    assert_true(g.yr > 2e-4 && g.Qr > 300);
+    assert_true(g.Q <= 0.005 * Q0);
+    assert_true(g.y <= 0.01 * g.yr);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(numbering),
         cmocka_unit_test(independence),
+        cmocka_unit_test(rigid_limit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -7,8 +7,10 @@
 #include "ld_error.h"
 #include "ld_harmonic.h"
 #include "ld_irreg.h"
+#include "ld_structure.h"
 #include "ld_sweep.h"
 #include "ld_track.h"
+#include "ld_tt_contact.h"
 #include "ld_train.h"
 #include "ld_tsv.h"
 #include "ld_vehicle.h"
@@ -93,6 +95,16 @@ static const cli_prog info = {
         "and change (relative, last two windows) before converged.\n"
         "Frequencies run in parallel (OpenMP; OMP_NUM_THREADS); the output does not\n"
         "depend on the number of threads.",
+    .description_more =
+        "\nOn a flexible structure (structure.type ballasted or slab, structure.coupling =\n"
+        "contact; one car of the full model, straight track): the vehicle with its own\n"
+        "wheel-rail contact on the flexible rails (ld_tt_contact.h), same case files and\n"
+        "columns.  The structure is a moving window of structure.length that travels with\n"
+        "the car by whole periods (a sleeper bay, or a slab of structure.fasteners_per_slab\n"
+        "spacings; ld_tt_window.h), so a 0.2 Hz run's kilometres cost no more than its\n"
+        "time; it must hold the car and two periods at each end.  The track takes steps\n"
+        "of integrator.track_dt (about 1 s of CPU per simulated second on the default\n"
+        "ballasted track); the samples are interpolated between them.",
     .options =
         "  --model full|bogie    vehicle model (default full)\n"
         "  --freqs f1,f2,...     frequencies in Hz (default 0.2-2 step 0.2, 2.5-10 step 0.5)\n"
@@ -591,6 +603,7 @@ typedef struct {
     const ld_sweep_opts *so;
     const double *freqs;
     double gap;          /* flange gap: histories also give w1 and ws1_y over it */
+    const ld_params *p;  /* a flexible structure's keys (flex_run) */
 } full_data;
 
 typedef struct {
@@ -632,6 +645,83 @@ static int full_run(const sweep_model *M, void *ws, size_t i, ld_sweep *meas, FI
     return ld_vehicle_run(D->models[i], &ro, full_sample, &F, NULL);
 }
 
+/* ---- the full vehicle on a flexible structure ----------------------------------
+ * The contact coupling (ld_tt_contact.h) with a moving window
+ * (ld_tt_window.h): structure.length is the window's length.  The exchange
+ * step H = integrator.track_dt rarely divides the sweep's sample interval,
+ * so the samples are interpolated linearly between the exchange steps
+ * around them (error (w H)^2 / 8 of the amplitude: 5e-6 at 10 Hz, 1e-4 s). */
+typedef struct {
+    ld_structure *s;
+    ld_ttc *c;
+    double *x0;
+} flex_run_ws;
+
+static void flex_free(flex_run_ws *w)
+{
+    ld_ttc_free(w->c);
+    ld_structure_free(w->s);
+    free(w->x0);
+}
+
+/* One exchange step's sample as a history row (t, s, the channels, the norms). */
+static int flex_row(ld_ttc *c, double gap, double row[13])
+{
+    ld_vehicle_sample smp;
+    int rc = ld_ttc_sample(c, &smp, NULL);
+    double r[13] = {smp.t,           smp.s,           smp.w1,          smp.ws_y[0],
+                    smp.ws_y[1],     smp.ws_y[2],     smp.ws_y[3],     smp.bogie_ay[0],
+                    smp.bogie_ay[1], smp.body_ay[0],  smp.body_ay[1],  smp.w1 / gap,
+                    smp.ws_y[0] / gap};
+    memcpy(row, r, sizeof r);
+    return rc;
+}
+
+static int flex_run(const sweep_model *M, void *ws, size_t i, ld_sweep *meas, FILE *hist)
+{
+    (void)ws;
+    const full_data *D = M->data;
+    const ld_vehicle *m = D->models[i];
+    double dt = ld_sweep_dt(meas);
+    size_t nmax = ld_sweep_max_samples(D->so, D->freqs[i]) + 1;
+    flex_run_ws w = {0};
+    int rc = (w.s = ld_structure_from_params(D->p)) && (w.c = ld_ttc_alloc(D->p, m, w.s)) ? LD_OK
+                                                                                        : LD_EINPUT;
+    if (!rc && !(w.x0 = calloc(ld_ttc_nstate(w.c), sizeof *w.x0)))
+        rc = ld_error(LD_ENOMEM, "out of memory");
+    if (!rc) {
+        memcpy(w.x0, D->x0, ld_vehicle_nstate(m) * sizeof *w.x0);
+        rc = ld_ttc_set_window(w.c, 1);
+    }
+    if (!rc)
+        rc = ld_ttc_init(w.c, D->s0, w.x0, 1);
+    double a[13], b[13];
+    if (!rc)
+        rc = flex_row(w.c, D->gap, b);
+    memcpy(a, b, sizeof a);
+    for (size_t k = 0; !rc && k < nmax; k++) {
+        double t = (double)k * dt, row[13];
+        /* the exchange steps around t: a at or before, b after (or at) */
+        while (!rc && b[0] < t - 1e-9 * dt) {
+            memcpy(a, b, sizeof a);
+            if (!(rc = ld_ttc_step(w.c)))
+                rc = flex_row(w.c, D->gap, b);
+        }
+        if (rc)
+            break;
+        double q = b[0] > a[0] ? (t - a[0]) / (b[0] - a[0]) : 1;
+        for (int j = 0; j < 13; j++)
+            row[j] = a[j] + q * (b[j] - a[j]);
+        row[0] = t;
+        if (hist)
+            ld_tsv_row(hist, row, 13);
+        if (ld_sweep_add(meas, row + 2))
+            break;
+    }
+    flex_free(&w);
+    return rc;
+}
+
 /* Where the runs go.  On a curve every run starts from steady curving on the
  * circular part, every axle on it, and must stay there: the circular part
  * is lengthened (radius and cant as given) to hold the longest run the
@@ -662,11 +752,40 @@ static int place_runs(ld_params *p, double V, double tail, double trun, double *
     return rc;
 }
 
+/* A flexible structure's set-up: the contact coupling, straight track, a
+ * window that holds the car with a period to spare at each end; *period and
+ * *ndof of the window for the table's note. */
+static int flex_check(const ld_params *p, double tail, double *period, size_t *ndof)
+{
+    if (strcmp(ld_params_text(p, "structure.coupling"), "contact") != 0)
+        return ld_params_error(p, "structure.coupling", "sweep on a flexible structure takes "
+                               "contact (the vehicle's own wheel-rail contact on the rails)");
+    if (ld_params_num(p, "track.radius") != 0)
+        return ld_params_error(p, "track.radius", "sweep on a flexible structure (structure.type "
+                               "%s) needs straight track (radius 0)", ld_params_text(p, "structure.type"));
+    ld_structure *s = ld_structure_from_params(p);
+    if (!s)
+        return LD_EINPUT;
+    double L = ld_structure_length(s);
+    *period = ld_structure_period(s);
+    *ndof = ld_structure_ndof(s);
+    ld_structure_free(s);
+    if (L < tail + 4 * *period)
+        return ld_params_error(p, "structure.length", "%g m: the moving window must hold the car "
+                               "(%g m between its end axles) and two periods (%g m) at each end",
+                               L, tail, *period);
+    return LD_OK;
+}
+
 static int sweep_full(cli *c, const options *o, const ld_sweep_opts *so, result *res, FILE **out)
 {
     ld_params *p = c->params;
-    full_data D = {.so = so, .freqs = o->freqs};
-    sweep_model M = {"full", 4, 4, full_cols, full_hcols, 13, full_ws_alloc, full_ws_free, full_run, &D, 0, 0};
+    int flex = ld_structure_type_of(p) != LD_STRUCT_RIGID;
+    full_data D = {.so = so, .freqs = o->freqs, .p = p};
+    sweep_model M = {"full", 4, 4, full_cols, full_hcols, 13, full_ws_alloc, full_ws_free,
+                     flex ? flex_run : full_run, &D, 0, 0};
+    double period = 0;
+    size_t ndof = 0;
     ld_irreg **irregs = calloc(o->nfreqs, sizeof *irregs);
     ld_vehicle **models = calloc(o->nfreqs, sizeof *models);
     ld_vehicle_ws_steady st[4];
@@ -685,6 +804,8 @@ static int sweep_full(cli *c, const options *o, const ld_sweep_opts *so, result 
         rc = probe ? place_runs(p, ld_vehicle_speed(probe), ld_vehicle_axle_offset(probe, 3),
                                 longest_run(o, so), &D.s0)
                    : LD_EINPUT;
+        if (!rc && flex)
+            rc = flex_check(p, ld_vehicle_axle_offset(probe, 3), &period, &ndof);
         ld_vehicle_free(probe);
     }
     if (!rc && !(track = ld_track_from_params(p)))
@@ -725,6 +846,13 @@ static int sweep_full(cli *c, const options *o, const ld_sweep_opts *so, result 
                  "runs start at s = %.1f m (leading axle) from steady curving: y/gap = %.3f %.3f "
                  "%.3f %.3f", D.s0, st[0].y_norm, st[1].y_norm, st[2].y_norm, st[3].y_norm);
         ld_tsv_comment(*out, note);
+        if (flex) {
+            snprintf(note, sizeof note, "structure.type %s, coupling contact: a moving window of "
+                     "%g m (%zu unknowns) shifted by %g m, exchange step %g s",
+                     ld_params_text(p, "structure.type"), ld_params_num(p, "structure.length"),
+                     ndof, period, ld_params_num(p, "integrator.track_dt"));
+            ld_tsv_comment(*out, note);
+        }
         write_table(*out, o, &M, res);
     }
     for (size_t i = 0; models && i < o->nfreqs; i++)
@@ -1025,6 +1153,11 @@ int main(int argc, char **argv)
     }
     if (!rc && o.car > 1 && !train)
         rc = ld_error(LD_EINPUT, "--car %zu: one car only (train.cars)", o.car);
+    if (!rc && ld_structure_type_of(c.params) != LD_STRUCT_RIGID &&
+        (train || o.linear || o.model != MODEL_FULL))
+        rc = ld_params_error(c.params, "structure.type", "sweep on a flexible structure runs one "
+                             "car of the full model in time (not %s)", train ? "a train"
+                             : o.linear ? "--linear" : "--model bogie");
     if (!rc)
         rc = train ? (o.linear ? linear_train(&c, &o, &f, train)
                                : sweep_train(&c, &o, &so, res, &f, train))
