@@ -3,6 +3,7 @@
 #include "testutil.h"
 #include "ld_error.h"
 #include "ld_tt_contact.h"
+#include "ld_train.h"
 #include "ld_vehicle.h"
 
 #include <math.h>
@@ -12,34 +13,48 @@
 
 typedef struct {
     ld_params *p;
-    ld_vehicle *m;
+    ld_vehicle *m; /* one car, */
+    ld_train *t;   /* or a train */
     ld_structure *s;
     ld_ttc *c;
 } rig;
 
-static void rig_up(rig *r, const char *const *sets)
+/* The default vehicle on the ballasted track with the settings sets (after
+ * structure.length=48, which they may override); its structure. */
+static ld_params *params_up(const char *const *sets, ld_structure **st)
 {
-    r->p = ld_params_alloc();
-    assert_non_null(r->p);
-    assert_int_equal(ld_params_load_default_vehicle(r->p), LD_OK);
+    ld_params *p = ld_params_alloc();
+    assert_non_null(p);
+    assert_int_equal(ld_params_load_default_vehicle(p), LD_OK);
     static const char *const base[] = {"structure.type=ballasted", "structure.length=48", NULL};
     for (const char *const *s = base; *s; s++)
-        assert_int_equal(ld_params_set(r->p, *s), 0);
+        assert_int_equal(ld_params_set(p, *s), 0);
     for (; sets && *sets; sets++)
-        if (ld_params_set(r->p, *sets)) {
+        if (ld_params_set(p, *sets)) {
             print_error("%s\n", ld_error_message());
             fail();
         }
-    r->m = ld_vehicle_alloc(r->p, NULL);
-    if (!r->m)
+    *st = ld_structure_from_params(p);
+    if (!*st)
         print_error("%s\n", ld_error_message());
-    assert_non_null(r->m);
-    r->s = ld_structure_from_params(r->p);
-    assert_non_null(r->s);
-    r->c = ld_ttc_alloc(r->p, r->m, r->s);
-    if (!r->c)
+    assert_non_null(*st);
+    return p;
+}
+
+/* A handle must have been made. */
+static void made(const void *h)
+{
+    if (!h)
         print_error("%s\n", ld_error_message());
-    assert_non_null(r->c);
+    assert_non_null(h);
+}
+
+static void rig_up(rig *r, const char *const *sets)
+{
+    r->t = NULL;
+    r->p = params_up(sets, &r->s);
+    made(r->m = ld_vehicle_alloc(r->p, NULL));
+    made(r->c = ld_ttc_alloc(r->p, r->m, r->s));
 }
 
 /* One exchange step, which must succeed. */
@@ -56,6 +71,7 @@ static void rig_down(rig *r)
     ld_ttc_free(r->c);
     ld_structure_free(r->s);
     ld_vehicle_free(r->m);
+    ld_train_free(r->t);
     ld_params_free(r->p);
 }
 
@@ -372,11 +388,14 @@ static void halving_errors(const record *rec, int nh, double e[][4], const char 
  * and 5e-5 s agree: wheel loads and lateral forces within 0.5 % of Q0,
  * rail deflections and wheelset displacements within 1 % of their
  * largest values. */
+/* The exchange steps of the halving checks. */
+static const char *const halving_keys[] = {"integrator.track_dt=2e-4", "integrator.track_dt=1e-4",
+                                           "integrator.track_dt=5e-5"};
+
 static void step_halving(void **state)
 {
     (void)state;
-    static const char *const hs[] = {"integrator.track_dt=2e-4", "integrator.track_dt=1e-4",
-                                     "integrator.track_dt=5e-5"};
+    const char *const *hs = halving_keys;
     enum { NH = 3 };
     static record pt[NH];
     double Q0 = 0;
@@ -574,8 +593,7 @@ static void ends(void **state)
 {
     (void)state;
     static const double H[3] = {2e-4, 1e-4, 5e-5};
-    static const char *const hs[] = {"integrator.track_dt=2e-4", "integrator.track_dt=1e-4",
-                                     "integrator.track_dt=5e-5"};
+    const char *const *hs = halving_keys;
     static ends_rec rec[3];
     double worst[3], where[3], Q0 = 0, e[2] = {0, 0};
     for (int h = 0; h < 3; h++) {
@@ -597,6 +615,289 @@ static void ends(void **state)
     assert_true(e[1] < 0.005 * Q0);
 }
 
+/* ---- trains ------------------------------------------------------------- */
+
+/* Allocation counter (glibc's allocator underneath; not under ASan, which
+ * has its own). */
+#if defined(__SANITIZE_ADDRESS__)
+#define COUNT_ALLOCS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define COUNT_ALLOCS 0
+#endif
+#endif
+#ifndef COUNT_ALLOCS
+#define COUNT_ALLOCS 1
+#endif
+static unsigned long n_allocs;
+#if COUNT_ALLOCS
+extern void *__libc_malloc(size_t);
+extern void *__libc_calloc(size_t, size_t);
+extern void *__libc_realloc(void *, size_t);
+void *malloc(size_t n)
+{
+    n_allocs++;
+    return __libc_malloc(n);
+}
+void *calloc(size_t n, size_t m)
+{
+    n_allocs++;
+    return __libc_calloc(n, m);
+}
+void *realloc(void *q, size_t n)
+{
+    n_allocs++;
+    return __libc_realloc(q, n);
+}
+#endif
+
+static void train_up(rig *r, const char *const *sets)
+{
+    r->m = NULL;
+    r->p = params_up(sets, &r->s);
+    made(r->t = ld_train_alloc(r->p, NULL));
+    made(r->c = ld_ttc_alloc_train(r->p, r->t, r->s));
+}
+
+/* Per-car records of a train run, and the connection forces. */
+#define MAXCARS 3
+typedef struct {
+    record car[MAXCARS];
+    double conn[NREC][3];
+    double bal;   /* max |sum of the wrench forces on all bodies| */
+    double fmax;  /* max |connection force| */
+    double bay[NREC][MAXCARS]; /* car-body lateral acceleration above the front bogie */
+    unsigned long allocs;
+} train_record;
+
+/* The train from rest at s0 for nsteps exchange steps, sampled every
+ * `every`; Newton's third law checked at every step. */
+static void run_train(rig *r, double s0, const double *x0, int nsteps, int every,
+                      train_record *tr)
+{
+    size_t nc = ld_ttc_ncars(r->c);
+    assert_true(nc <= MAXCARS);
+    assert_int_equal(ld_ttc_init(r->c, s0, x0, 1), 0);
+    for (size_t k = 0; k < nc; k++)
+        tr->car[k].n = 0;
+    tr->bal = tr->fmax = 0;
+    size_t ns = 0;
+    unsigned long a0 = n_allocs;
+    for (int i = 0;; i++) {
+        double sum[3] = {0, 0, 0};
+        for (size_t k = 0; k < nc; k++)
+            for (int j = 0; j < 3; j++) {
+                const double *W = ld_ttc_car_wrench(r->c, k);
+                sum[j] += W[j];
+                tr->fmax = fmax(tr->fmax, fabs(W[j]));
+            }
+        for (int j = 0; j < 3; j++)
+            tr->bal = fmax(tr->bal, fabs(sum[j]));
+        if (i % every == 0) {
+            for (size_t k = 0; k < nc; k++) {
+                ld_vehicle_sample smp;
+                assert_int_equal(ld_ttc_sample_car(r->c, k, &smp, NULL), 0);
+                put(&tr->car[k], &smp);
+                tr->bay[ns][k] = smp.body_ay[0];
+            }
+            if (nc > 1)
+                memcpy(tr->conn[ns], ld_ttc_conn(r->c), sizeof tr->conn[ns]);
+            ns++;
+        }
+        if (i == nsteps)
+            break;
+        step_ok(r->c);
+    }
+    tr->allocs = n_allocs - a0;
+}
+
+/* Records the rigid-track train's samples. */
+static int rigid_train_fn(const ld_train_sample *smp, void *user)
+{
+    train_record *tr = user;
+    size_t j = tr->car[0].n;
+    for (size_t k = 0; k < smp->ncars; k++) {
+        put(&tr->car[k], &smp->car[k]);
+        tr->bay[j][k] = smp->car[k].body_ay[0];
+    }
+    if (smp->ncars > 1)
+        memcpy(tr->conn[j], smp->conn, sizeof tr->conn[j]);
+    return 0;
+}
+
+/* Largest |a - b| of the connection forces (x y z of the first) and the
+ * largest |b|. */
+static void conn_diff(const train_record *a, const train_record *b, size_t n, double d[2])
+{
+    d[0] = d[1] = 0;
+    for (size_t j = 0; j < n; j++)
+        for (int i = 0; i < 3; i++) {
+            d[0] = fmax(d[0], fabs(a->conn[j][i] - b->conn[j][i]));
+            d[1] = fmax(d[1], fabs(b->conn[j][i]));
+        }
+}
+
+/* Two-car train in the rigid limit: as rigid_case like for like (the
+ * structure 1e4 times stiffer, primary.cz = 0, wheelset roll inertia / 100)
+ * against ld_train_run (the rigid-track train, partitioned, tolerances
+ * 1e-8), default couplers, inter-car yaw dampers of 3e5 N s/m a side and a
+ * lateral damper of 1e5 N s/m, 0.5 s at 100 km/h (as rigid_case: like for
+ * like, the wheelsets' roll mode at a hundredth of their roll inertia is
+ * weakly unstable in the co-simulation and grows to 50 % of Q0 by 1.1 s, one
+ * car as well): car 1 onto the 5 Hz sine, the bodies released 5 mm (car 1)
+ * and 3 mm (car 2) to the left and right of the track.  Asserted: every
+ * car's wheel loads within 0.5 % of Q0 and wheelset displacements within
+ * 1 % of their range, the connection forces within 1 % of theirs, Newton's
+ * third law at every step (the wrenches' forces on all bodies sum to zero
+ * within 1e-12 of the largest), and no allocation in the loop. */
+#define S0T 50.0
+static void train_rigid(void **state)
+{
+    (void)state;
+    static const char *const sets[] = {
+        "run.speed_kmh=100", "track.rail_ky=4e9", "irregularity.type=sine",
+        "irregularity.frequency_hz=5", "irregularity.amplitude_pp=0.006",
+        "irregularity.start=50.5", "irregularity.ramp_length=2", "integrator.rtol=1e-8",
+        "integrator.atol=1e-11", "structure.rail_Iv=3.217e-1", "structure.rail_Il=5.24e-2",
+        "structure.rail_J=2.47e-2", "structure.pad_kv=6.5e11", "structure.pad_kl=1.5e11",
+        "structure.pad_kx=2e11", "structure.pad_kt=1e9", "structure.ballast_kv=4.953e11",
+        "structure.ballast_kl=5e11", "primary.cz=0", "structure.length=72", "train.cars=2",
+        "intercar.cyaw=3e5", "intercar.cy=1e5", NULL};
+    rig r;
+    train_up(&r, sets);
+    for (size_t k = 0; k < 2; k++)
+        ld_vflex_set_roll_inertia(ld_ttc_car_vehicle(r.c, k),
+                                  ld_params_num(r.p, "wheelset.yaw_inertia") / 100);
+    const ld_vehicle *m = ld_train_car(r.t, 0);
+    size_t nv = ld_vehicle_nstate(m), iy = ld_vehicle_state_index(m, "body.y");
+    double *x0 = calloc(ld_ttc_nstate(r.c), sizeof *x0), xr[2 * 64] = {0};
+    assert_true(nv <= 64);
+    const double y0[2] = {5e-3, -3e-3};
+    for (size_t k = 0; k < 2; k++) {
+        x0[ld_ttc_car_offset(r.c, k) + iy] = y0[k];
+        xr[k * nv + iy] = y0[k];
+    }
+    static train_record flex, rigid;
+    run_train(&r, S0T, x0, 5000, 10, &flex);
+    free(x0);
+    ld_vehicle_run_opts o = {.t_end = 0.5, .rate_hz = 1000, .s0 = S0T, .x0 = xr};
+    for (size_t k = 0; k < 2; k++)
+        rigid.car[k].n = 0;
+    assert_int_equal(ld_train_run(r.t, &o, rigid_train_fn, &rigid, NULL), 0);
+    for (size_t k = 0; k < 2; k++) {
+        double Q0 = rigid.car[k].Q[0][3][0];
+        diff d = compare(&flex.car[k], &rigid.car[k], Q0);
+        printf("train rigid limit, car %zu: max |dQ| %.4g N = %.4f %% of Q0 (Q varies by %.4g N); "
+               "max |dy| %.4g m = %.4f %% of %.4g m\n", k + 1, d.dq, 100 * d.dq / Q0, d.qr, d.dy,
+               100 * d.dy / d.yr, d.yr);
+        assert_true(d.yr > 5e-5 && d.qr > 100);
+        assert_true(d.dq < 0.005 * Q0);
+        assert_true(d.dy < 0.01 * d.yr);
+    }
+    double dc[2];
+    conn_diff(&flex, &rigid, flex.car[0].n, dc);
+    printf("train rigid limit: connection forces within %.4g N = %.3f %% of their largest %.4g N; "
+           "wrench forces balance within %.3g N of %.4g N; %lu allocations in the loop\n", dc[0],
+           100 * dc[0] / dc[1], dc[1], flex.bal, flex.fmax, flex.allocs);
+    assert_true(dc[1] > 100 && dc[0] < 0.01 * dc[1]);
+    assert_true(flex.bal <= 1e-12 * flex.fmax);
+    if (COUNT_ALLOCS)
+        assert_true(flex.allocs == 0);
+    rig_down(&r);
+}
+
+/* Uncoupled cars (couplers 0, no inter-car dampers; car.length 60 m, so
+ * 41 m between the cars) on the default ballasted track, both
+ * bodies released 5 mm to the left at 100 km/h for 0.3 s: each car is the
+ * one-car run from its own leading axle's place (the train's delayed by the
+ * car's offset), within 1e-4 of the response (the cars still share the
+ * track: printed). */
+static void train_uncoupled(void **state)
+{
+    (void)state;
+    static const char *const sets[] = {"run.speed_kmh=100", "structure.length=108",
+                                       "car.length=60", "coupler.kx=0", "coupler.ky=0",
+                                       "coupler.kz=0", "train.cars=2", NULL};
+    rig r;
+    train_up(&r, sets);
+    const double s0 = 90;
+    size_t n = ld_ttc_nstate(r.c), nv = ld_vehicle_nstate(ld_train_car(r.t, 0));
+    size_t iy = ld_vehicle_state_index(ld_train_car(r.t, 0), "body.y");
+    double *x0 = calloc(n, sizeof *x0);
+    for (size_t k = 0; k < 2; k++)
+        x0[ld_ttc_car_offset(r.c, k) + iy] = 5e-3;
+    static train_record tr;
+    run_train(&r, s0, x0, 3000, 10, &tr);
+    for (size_t k = 0; k < 2; k++) {
+        const char *one[] = {"run.speed_kmh=100", "structure.length=108", NULL};
+        rig r1;
+        rig_up(&r1, one);
+        static record solo;
+        double *x1 = calloc(nv, sizeof *x1);
+        x1[iy] = 5e-3;
+        run_contact(&r1, s0 - ld_train_car_offset(r.t, k), x1, 1, 3000, 10, &solo);
+        free(x1);
+        double Q0 = solo.Q[0][3][0];
+        diff d = compare(&tr.car[k], &solo, Q0);
+        printf("uncoupled car %zu against the one-car run %.1f m behind: max |dQ| %.3g N (Q varies "
+               "by %.4g N), max |dy| %.3g m of %.3g m\n", k + 1, ld_train_car_offset(r.t, k), d.dq,
+               d.qr, d.dy, d.yr);
+        assert_true(d.yr > 5e-5 && d.qr > 100);
+        assert_true(d.dq < 1e-4 * d.qr && d.dy < 1e-4 * d.yr);
+        rig_down(&r1);
+    }
+    free(x0);
+    rig_down(&r);
+}
+
+/* Step halving of a two-car train on the default ballasted track at
+ * 160 km/h, the leading car's body released 5 mm to the left, inter-car
+ * yaw dampers of 1e6 N s/m a side (the largest of README's table) and a
+ * lateral damper of 1e5 N s/m, 0.3 s at H = 2e-4, 1e-4, 5e-5 s, sampled
+ * each 1 ms: the connection forces converge at second order (their
+ * differences fall by more than 3 a halving; with the wrenches held over a
+ * step instead of extrapolated, 2.0) and at 1e-4 s are within 0.5 % of
+ * their largest; the wheelsets' lateral displacements of both cars as in
+ * step_halving (falling by more than 3, within 1 % at 1e-4 s); and the
+ * wrenches balance at every step. */
+static void train_halving(void **state)
+{
+    (void)state;
+    const char *const *hs = halving_keys;
+    enum { NH = 3 };
+    static train_record tr[NH];
+    for (int h = 0; h < NH; h++) {
+        const char *sets[] = {"run.speed_kmh=160", "structure.length=72", "train.cars=2",
+                              "intercar.cyaw=1e6", "intercar.cy=1e5", hs[h], NULL};
+        rig r;
+        train_up(&r, sets);
+        double *x0 = calloc(ld_ttc_nstate(r.c), sizeof *x0);
+        x0[ld_vehicle_state_index(ld_train_car(r.t, 0), "body.y")] = 5e-3;
+        int every = 5 << h;
+        run_train(&r, S0T, x0, 300 * every, every, &tr[h]);
+        free(x0);
+        assert_true(tr[h].bal <= 1e-12 * tr[h].fmax);
+        rig_down(&r);
+    }
+    double ec[NH - 1][2], ey[NH - 1] = {0, 0}, ymax = 0;
+    for (int h = 0; h + 1 < NH; h++) {
+        conn_diff(&tr[h], &tr[h + 1], tr[h].car[0].n, ec[h]);
+        for (size_t k = 0; k < 2; k++) {
+            diff d = compare(&tr[h].car[k], &tr[h + 1].car[k], 0);
+            ey[h] = fmax(ey[h], d.dy);
+            ymax = fmax(ymax, d.yr);
+        }
+        printf("train step halving %.3g -> %.3g s: connection forces max |dF| %.4g N (largest "
+               "%.4g N), wheelsets max |dy| %.4g m (largest %.4g m)\n", 2e-4 / (1 << h),
+               1e-4 / (1 << h), ec[h][0], ec[h][1], ey[h], ymax);
+    }
+    printf("train step halving ratios: connection forces %.3g, wheelsets %.3g\n",
+           ec[0][0] / ec[1][0], ey[0] / ey[1]);
+    assert_true(ec[1][1] > 100 && ymax > 5e-5);
+    assert_true(ec[0][0] > 3 * ec[1][0] && ec[1][0] < 0.005 * ec[1][1]);
+    assert_true(ey[0] > 3 * ey[1] && ey[1] < 0.01 * ymax);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -606,6 +907,9 @@ int main(void)
         cmocka_unit_test(step_halving),
         cmocka_unit_test(flange_curve),
         cmocka_unit_test(ends),
+        cmocka_unit_test(train_rigid),
+        cmocka_unit_test(train_uncoupled),
+        cmocka_unit_test(train_halving),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -193,14 +193,6 @@ void ld_tt_prescribe_bogies(ld_tt *tt, ld_tt_bogie_fn fn, void *ctx)
     tt->mk_valid = 0;
 }
 
-int ld_tt_set_contact(ld_tt *tt, ld_tt_contact_fn fn, void *ctx)
-{
-    (void)tt;
-    (void)fn;
-    (void)ctx;
-    return ld_error(LD_EINPUT, "coupled: the contact coupling is not available yet");
-}
-
 /* ---- positions, irregularities, loads ----------------------------------------- */
 
 void tt_place(ld_tt *tt, double s_lead)

@@ -88,29 +88,9 @@ typedef void (*ld_tt_bogie_fn)(void *ctx, double t, size_t bogie, double *y, dou
                                double *a);
 void ld_tt_prescribe_bogies(ld_tt *tt, ld_tt_bogie_fn fn, void *ctx);
 
-/* ---- the seam of structure.coupling = contact (flexcontact) --------------- */
-typedef struct {
-    double x;                                   /* along the structure, m */
-    double rail_v, rail_vdot, rail_w, rail_wdot; /* rail at x: lateral (+ left), vertical (+ down) */
-    double rail_roll, rail_rolldot;             /* rail roll at x (theta_x), rad */
-    double zirr;                                /* vertical irregularity at x (+ down) */
-} ld_tt_rail_pt;
-typedef struct {
-    double y, ydot, z, zdot, roll, rolldot, yaw, yawdot; /* z + up, roll + left side up */
-} ld_tt_ws_pt;
-typedef struct {
-    double Fy[2], Fz[2]; /* force of the rail on the wheel per side (0 right, 1 left):
-                            lateral (+ left), vertical (+ up), N */
-    double Mx, Mz;       /* roll and yaw moment of the contact forces on the wheelset
-                            about its centre, N m */
-    double Tx[2];        /* torsion moment on the rail per side, N m (0: none) */
-    double Kz[2], Ky[2]; /* optional linearisation (0: none) */
-} ld_tt_wheel_force;
-typedef int (*ld_tt_contact_fn)(void *ctx, double t, size_t nws, const ld_tt_rail_pt *rail,
-                                const ld_tt_ws_pt *ws, ld_tt_wheel_force *out);
-/* Not implemented yet: returns LD_EINPUT (the contact coupling lands with
- * flexcontact). */
-int ld_tt_set_contact(ld_tt *tt, ld_tt_contact_fn fn, void *ctx);
+/* structure.coupling = contact (the toolkit's nonlinear contact on the
+ * flexible rail, one car or a train) is not this solver's: it is ld_ttc,
+ * ld_tt_contact.h (the seam ld_tt_set_contact that was here is removed). */
 
 /* ---- running ---------------------------------------------------------------- */
 enum { LD_TT_NPROBE = 20 };

@@ -5,6 +5,7 @@
 #include "ld_integ2.h"
 #include "ld_structure_twist.h"
 #include "ld_tt_window.h"
+#include "ld_train_impl.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -26,6 +27,8 @@ typedef struct {
     double dyn0[4];          /* the mean static deflection of the end x = 0 with wheelset
                                 k there (gnd) less end_static()'s there */
     ld_vflex_wheel w[4][2];  /* the forces on the rails at the track's next load time */
+    double ext[6], rate[6];  /* the connections' wrench on its body at the last exchange,
+                                and its rate from the one before (ld_vflex_set_body_wrench) */
 } ttcar;
 
 struct ld_ttc {
@@ -44,6 +47,12 @@ struct ld_ttc {
      * end_static()) at the last two exchanges */
     double dyn[2];
     ld_ttw *win; /* moving window (ld_tt_window.h), NULL: a structure from s = 0 */
+    /* a train: its connections (tconn_eval) from the cars' states in the
+     * train's layout (nv a car), the forces on the rear bodies */
+    const ld_train *train;
+    tctx tc;
+    size_t nv;
+    double *xt, *conn;
 };
 
 static int rail_of(int side)
@@ -318,34 +327,55 @@ static int influence(struct ld_ttc *c, size_t n)
     return LD_OK;
 }
 
-ld_ttc *ld_ttc_alloc(const ld_params *p, const ld_vehicle *m, ld_structure *s)
+/* One car (m, p) or the train t (m, p unused) on s. */
+static ld_ttc *ttc_alloc(const ld_params *p, const ld_vehicle *m, const ld_train *t,
+                         ld_structure *s)
 {
     ld_so_scheme sch;
     if (ld_so_scheme_from_params(p, &sch))
         return NULL;
+    size_t nc = t ? ld_train_ncars(t) : 1;
     ld_ttc *c = calloc(1, sizeof *c);
-    if (!c || !(c->car = calloc(1, sizeof *c->car))) {
+    if (!c || !(c->car = calloc(nc, sizeof *c->car))) {
         free(c);
         ld_error(LD_ENOMEM, "contact coupling: out of memory");
         return NULL;
     }
     c->s = s;
-    c->ncars = 1;
+    c->train = nc > 1 ? t : NULL;
     c->H = ld_params_num(p, "integrator.track_dt");
     c->L = ld_structure_length(s);
     size_t n = ld_structure_ndof(s);
-    ttcar *car = &c->car[0];
-    car->c = c;
-    car->m = m;
-    if (!(car->f = ld_vflex_alloc(m, p, rail_at, car)))
-        goto fail;
-    c->nx = ld_vflex_nstate(car->f);
+    for (size_t q = 0; q < nc; q++) {
+        ttcar *car = &c->car[q];
+        car->c = c;
+        car->m = t ? ld_train_car(t, q) : m;
+        car->off = t ? ld_train_car_offset(t, q) : 0;
+        if (!(car->f = ld_vflex_alloc(car->m, t ? ld_train_car_params(t, q) : p, rail_at, car)))
+            goto fail;
+        c->ncars = q + 1;
+        car->x0 = c->nx;
+        c->nx += ld_vflex_nstate(car->f);
+    }
     c->x = calloc(c->nx, sizeof *c->x);
     c->zero = calloc(n, sizeof *c->zero);
     c->ust = calloc(n, sizeof *c->ust);
     if (!c->x || !c->zero || !c->ust) {
         ld_error(LD_ENOMEM, "contact coupling: out of memory (%zu track unknowns)", n);
         goto fail;
+    }
+    if (c->train) {
+        c->nv = ld_vehicle_nstate(c->car[0].m);
+        if (tctx_init(&c->tc, t, ld_train_speed(t), 0, 0, 0, 0))
+            goto fail;
+        c->xt = calloc(nc * c->nv, sizeof *c->xt);
+        c->conn = calloc(3 * (nc - 1), sizeof *c->conn);
+        if (!c->xt || !c->conn) {
+            ld_error(LD_ENOMEM, "contact coupling: out of memory");
+            goto fail;
+        }
+        for (size_t q = 0; q < nc; q++)
+            ld_vflex_set_body_wrench(c->car[q].f, c->car[q].ext, c->car[q].rate, 0);
     }
     if (influence(c, n))
         goto fail;
@@ -361,6 +391,16 @@ fail:
     return NULL;
 }
 
+ld_ttc *ld_ttc_alloc(const ld_params *p, const ld_vehicle *m, ld_structure *s)
+{
+    return ttc_alloc(p, m, NULL, s);
+}
+
+ld_ttc *ld_ttc_alloc_train(const ld_params *p, const ld_train *t, ld_structure *s)
+{
+    return ttc_alloc(p, NULL, t, s);
+}
+
 void ld_ttc_free(ld_ttc *c)
 {
     if (!c)
@@ -369,6 +409,10 @@ void ld_ttc_free(ld_ttc *c)
         ld_vflex_free(c->car[q].f);
     ld_so_free(c->so);
     ld_ttw_free(c->win);
+    if (c->train)
+        tctx_free(&c->tc);
+    free(c->xt);
+    free(c->conn);
     for (int e = 0; e < 2; e++)
         for (int dir = 0; dir < 2; dir++)
             free(c->infl[e][dir]);
@@ -377,6 +421,38 @@ void ld_ttc_free(ld_ttc *c)
     free(c->zero);
     free(c->ust);
     free(c);
+}
+
+/* The connections' wrenches on the car bodies from the cars' states at the
+ * exchange t, extrapolated linearly over the next exchange step with the
+ * rate from the previous exchange (first = 1: none; ld_tt_contact.h says
+ * why that is accurate); equal and opposite on the two bodies of a
+ * connection at any time. */
+static void exchange_conn(ld_ttc *c, double t, int first)
+{
+    if (!c->train)
+        return;
+    size_t nc = c->ncars, nv = c->nv;
+    for (size_t q = 0; q < nc; q++) {
+        ttcar *car = &c->car[q];
+        memcpy(c->xt + q * nv, c->x + car->x0, nv * sizeof *c->xt);
+        memcpy(car->rate, car->ext, sizeof car->rate); /* the previous, for the rate */
+        memset(car->ext, 0, sizeof car->ext);
+    }
+    for (size_t j = 0; j + 1 < nc; j++) {
+        double WU[6], WL[6];
+        tconn_eval(&c->tc, j, t, c->xt, WU, WL, c->conn + 3 * j);
+        for (int i = 0; i < 6; i++) {
+            c->car[j].ext[i] += WU[i];
+            c->car[j + 1].ext[i] += WL[i];
+        }
+    }
+    for (size_t q = 0; q < nc; q++) {
+        ttcar *car = &c->car[q];
+        for (int i = 0; i < 6; i++)
+            car->rate[i] = first ? 0 : (car->ext[i] - car->rate[i]) / c->H;
+        ld_vflex_set_body_wrench(car->f, car->ext, car->rate, t);
+    }
 }
 
 /* Every car's state from x0 (NULL: at rest, centred), seated on the rails
@@ -487,6 +563,8 @@ static double centre(const ld_ttc *c, double t)
 
 int ld_ttc_set_window(ld_ttc *c, int on)
 {
+    if (on && c->ncars > 1)
+        return ld_error(LD_EINPUT, "moving track window: one car only (%zu cars)", c->ncars);
     ld_ttw_free(c->win);
     c->win = NULL;
     return on ? ld_ttw_alloc(c->s, &c->win) : LD_OK;
@@ -505,6 +583,10 @@ int ld_ttc_init(ld_ttc *c, double s0, const double *x0, int loaded)
     c->t = c->tn = 0;
     if (c->win)
         ld_ttw_place(c->win, centre(c, 0));
+    if (c->train)
+        tctx_set_s0(&c->tc, s0);
+    for (size_t q = 0; q < c->ncars; q++)
+        memset(c->car[q].ext, 0, sizeof c->car[q].ext);
     memset(c->zero, 0, n * sizeof *c->zero);
     c->u = c->v = c->zero;
     c->dyn[0] = c->dyn[1] = 0;
@@ -553,6 +635,7 @@ int ld_ttc_init(ld_ttc *c, double s0, const double *x0, int loaded)
     c->v = ld_so_v(c->so);
     c->a = ld_so_a(c->so);
     hold_left(c, 0, 1);
+    exchange_conn(c, 0, 1);
     return LD_OK;
 }
 
@@ -562,16 +645,23 @@ int ld_ttc_step(ld_ttc *c)
     int rc;
     if (c->win)
         ld_ttw_follow(c->win, c->so, centre(c, c->tn));
-    /* every car over [tn, t1] on the rails extrapolated from tn, its forces
-     * at t1; then the track to t1 under them */
+    /* 1. every car over [tn, t1] on the rails extrapolated from tn, with its
+     *    connections' wrench extrapolated from tn */
     for (size_t q = 0; q < c->ncars; q++) {
         ttcar *car = &c->car[q];
-        double t = c->tn, *x = c->x + car->x0;
-        if ((rc = ld_vflex_advance(car->f, &t, t1, x)) ||
-            (rc = ld_vflex_eval(car->f, t1, x, NULL, car->w)))
+        double t = c->tn;
+        if ((rc = ld_vflex_advance(car->f, &t, t1, c->x + car->x0)))
             return rc;
     }
+    /* 2. at t1: the connections, the wheels past x = L, every wheel's forces */
+    exchange_conn(c, t1, 0);
     hold_left(c, t1, 0);
+    for (size_t q = 0; q < c->ncars; q++) {
+        ttcar *car = &c->car[q];
+        if ((rc = ld_vflex_eval(car->f, t1, c->x + car->x0, NULL, car->w)))
+            return rc;
+    }
+    /* 3. the track to t1 under them */
     if ((rc = ld_so_step(c->so, c->H)))
         return rc;
     c->tn = c->t = t1;
@@ -618,6 +708,34 @@ unsigned long ld_ttc_nrhs(const ld_ttc *c)
 
 int ld_ttc_sample(ld_ttc *c, ld_vehicle_sample *smp, ld_vflex_wheel w[4][2])
 {
-    ttcar *car = &c->car[0];
+    return ld_ttc_sample_car(c, 0, smp, w);
+}
+
+size_t ld_ttc_ncars(const ld_ttc *c)
+{
+    return c->ncars;
+}
+size_t ld_ttc_car_offset(const ld_ttc *c, size_t k)
+{
+    return c->car[k].x0;
+}
+ld_vflex *ld_ttc_car_vehicle(ld_ttc *c, size_t k)
+{
+    return c->car[k].f;
+}
+const double *ld_ttc_conn(const ld_ttc *c)
+{
+    return c->conn;
+}
+const double *ld_ttc_car_wrench(const ld_ttc *c, size_t k)
+{
+    return c->car[k].ext;
+}
+
+int ld_ttc_sample_car(ld_ttc *c, size_t k, ld_vehicle_sample *smp, ld_vflex_wheel w[4][2])
+{
+    if (k >= c->ncars)
+        return ld_error(LD_EINPUT, "contact coupling: no car %zu (%zu cars)", k + 1, c->ncars);
+    ttcar *car = &c->car[k];
     return ld_vflex_eval(car->f, c->t, c->x + car->x0, smp, w);
 }

@@ -22,6 +22,8 @@ struct ld_vflex {
     double ref[4][2][2];     /* V_ref and Z_ref (up) of each wheel */
     ld_vflex_wheel w[4][2];  /* the last evaluation */
     vctx c;
+    const double *ext, *ext_rate; /* the body wrench and its rate from ext_t0 */
+    double ext_t0, ext_now[6];
     gsl_odeiv2_system sys;
     gsl_odeiv2_step *st;
     gsl_odeiv2_evolve *ev;
@@ -93,9 +95,19 @@ int vflex_contact(ld_vflex *f, int k, double t, double s, const vc_input *in, co
 }
 
 /* ---- integration ----------------------------------------------------------- */
+/* The body wrench at t (ld_vflex_set_body_wrench). */
+static void wrench_at(ld_vflex *f, double t)
+{
+    if (!f->ext)
+        return;
+    for (int i = 0; i < 6; i++)
+        f->ext_now[i] = f->ext[i] + (f->ext_rate ? (t - f->ext_t0) * f->ext_rate[i] : 0);
+}
+
 static int gsl_rhs(double t, const double y[], double dydt[], void *params)
 {
     ld_vflex *f = params;
+    wrench_at(f, t);
     int rc = ld_vehicle_rhs(&f->c, t, y, dydt, NULL);
     return rc == 0 ? GSL_SUCCESS : rc > 0 ? GSL_EDOM : GSL_EBADFUNC;
 }
@@ -155,6 +167,15 @@ void ld_vflex_set_s0(ld_vflex *f, double s0)
 {
     f->c.s0 = s0;
 }
+
+void ld_vflex_set_body_wrench(ld_vflex *f, const double *ext, const double *rate, double t0)
+{
+    f->ext = ext;
+    f->ext_rate = rate;
+    f->ext_t0 = t0;
+    f->c.ext = ext ? f->ext_now : NULL;
+}
+
 
 void ld_vflex_set_roll_inertia(ld_vflex *f, double J)
 {
@@ -232,6 +253,7 @@ int ld_vflex_eval(ld_vflex *f, double t, const double *x, ld_vehicle_sample *smp
 {
     double dx[VN + VFLEX_N];
     vout o;
+    wrench_at(f, t);
     int rc = ld_vehicle_rhs(&f->c, t, x, dx, &o);
     if (rc)
         return f->c.code ? f->c.code : LD_ENUMERIC;

@@ -79,6 +79,12 @@ int ld_vflex_advance(ld_vflex *f, double *t, double t1, double *x);
  * head's displacement) and the wheels' forces on the rails w (may be NULL). */
 int ld_vflex_eval(ld_vflex *f, double t, const double *x, ld_vehicle_sample *smp,
                   ld_vflex_wheel w[4][2]);
+/* The external wrench on the car body (a train's connections): at time t
+ * the force ext[0..2] (N) and moment ext[3..5] (N m) about the body's CG in
+ * the body's track frame, plus (t - t0) rate[0..5] (rate may be NULL); read
+ * at every evaluation (both must outlive their use); ext NULL: none (the
+ * default). */
+void ld_vflex_set_body_wrench(ld_vflex *f, const double *ext, const double *rate, double t0);
 /* The wheelsets' roll inertia (kg m^2; default wheelset.yaw_inertia); the
  * rigid-limit check sets it small, as the rigid-track model has none. */
 void ld_vflex_set_roll_inertia(ld_vflex *f, double J);
