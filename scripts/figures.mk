@@ -177,6 +177,38 @@ $(PLOTDIR)/fig14_phase.$(FORMAT): scripts/fig14_phase.gp scripts/style.gp $(SWEE
 $(PLOTDIR)/fig15_acc_transmissibility.$(FORMAT): scripts/fig15_acc_transmissibility.gp scripts/style.gp $(SWEEP_TSV)
 	$(call plot,$<,$@)
 
+# Sweeps on flexible track (issue #16): Case 3 on the ballasted and the slab
+# track with the contact coupling (a moving window, bin/sweep --help), against
+# the rigid-track sweep above.  FLEX_FREQS only: a frequency costs about 1 s
+# (ballasted) to 1.6 s (slab) of CPU per simulated second, and the default
+# 26 take some 300 simulated seconds; the full sweep is `make flexsweep-full`.
+FLEX_FREQS  := 0.4,1,2,4,8
+FLEX_TYPES  := ballasted slab
+FLEX_TRACK_ballasted := data/tracks/ballasted-zhai2004.ini
+FLEX_TRACK_slab      := data/tracks/slab-crts1.ini
+FLEX_TSV    := $(FLEX_TYPES:%=$(FIGDIR)/flexsweep_%.tsv)
+FIGURES     += $(PLOTDIR)/flex_transmissibility.$(FORMAT)
+
+$(FIGDIR)/flexsweep_ballasted.tsv: analyses/case3-straight.ini $(FLEX_TRACK_ballasted) $(BINDIR)/sweep
+	@mkdir -p $(@D)
+	$(BINDIR)/sweep -p $< -p $(FLEX_TRACK_ballasted) -s structure.coupling=contact --freqs $(FLEX_FREQS) -o $@
+$(FIGDIR)/flexsweep_slab.tsv: analyses/case3-straight.ini $(FLEX_TRACK_slab) $(BINDIR)/sweep
+	@mkdir -p $(@D)
+	$(BINDIR)/sweep -p $< -p $(FLEX_TRACK_slab) -s structure.coupling=contact --freqs $(FLEX_FREQS) -o $@
+$(FIGDIR)/flexsweep_full_%.tsv: analyses/case3-straight.ini $(BINDIR)/sweep
+	@mkdir -p $(@D)
+	$(BINDIR)/sweep -p $< -p $(FLEX_TRACK_$*) -s structure.coupling=contact -o $@
+
+$(FIGDIR)/flexsweep_diff.tsv: scripts/flexsweep_diff.sh $(FLEX_TSV) $(FIGDIR)/sweep_case3-straight.tsv
+	sh $< $(FIGDIR) > $@.tmp && mv $@.tmp $@
+
+$(PLOTDIR)/flex_transmissibility.$(FORMAT): scripts/flex_transmissibility.gp scripts/style.gp \
+		$(FLEX_TSV) $(FIGDIR)/sweep_case3-straight.tsv $(FIGDIR)/flexsweep_diff.tsv
+	$(call plot,$<,$@)
+
+.PHONY: flexsweep-full
+flexsweep-full: $(FLEX_TYPES:%=$(FIGDIR)/flexsweep_full_%.tsv)
+
 # Trains (issue 14): the five-car train of analyses/train5-hs.ini on the three
 # Table 1 cases, every car measured; car 1 and the middle car 3 against one car
 # alone (the SWEEP_TSV above), as a figure and the README table.

@@ -5,7 +5,8 @@
 # is typed.  Usage: sh scripts/readme_results.sh DIR [--check] [NAME...]
 # DIR holds the pipeline's files (build/fig): carbody_bands.txt (bands),
 # comfort_summary.tsv (comfort), steady_<case>.tsv (steady), sweep_<case>.tsv
-# (sweep), train5_table.md (train5: scripts/train5_table.sh's table),
+# (sweep), flexsweep_ballasted.tsv and flexsweep_slab.tsv with
+# sweep_case3-straight.tsv (flexsweep), train5_table.md (train5: scripts/train5_table.sh's table),
 # train_yawdamp.tsv (yawdamp), design_optimum.tsv and design_cscan.tsv (design), seeds_comparison.tsv and
 # seeds_explain.tsv (seeds, seednotes: issue #16, through scripts/seeds_readme.sh).
 # The table before and after issue #11's fixes (fixes) is scripts/fix_table.sh's
@@ -15,7 +16,7 @@ set -eu
 dir=$1; shift
 check=0
 [ "${1:-}" = --check ] && { check=1; shift; }
-names=${*:-bands comfort steady sweep train5 yawdamp design seeds seednotes fixes}
+names=${*:-bands comfort steady sweep flexsweep train5 yawdamp design seeds seednotes fixes}
 cases="case1-r2000 case2-r5000 case3-straight"
 label() { case $1 in case1-r2000) echo "1: R 2000 m" ;; case2-r5000) echo "2: R 5000 m" ;; *) echo "3: straight" ;; esac; }
 # col FILE NAME: the column NAME of a TSV table (comments skipped)
@@ -54,6 +55,29 @@ table_sweep() {
   printf '0.4\n1\n2\n4\n8\n' > "$tmp/f"
   paste "$tmp/f" "$tmp/case1-r2000" "$tmp/case2-r5000" "$tmp/case3-straight" |
     awk -F'\t' '{ printf "| %s | %.4g | %.4g | %.4g |\n", $1, $2, $3, $4 }'
+}
+# Case 3 on rigid, ballasted and slab track (issue #16): ws1 and front car-body
+# transmissibility at the flexible sweeps' frequencies, and each sweep's
+# simulated time (its table's comment).
+table_flexsweep() {
+  echo "| f (Hz) | ws1 rigid | ws1 ballasted | ws1 slab | body1 rigid (s⁻²) | body1 ballasted | body1 slab |"
+  echo "|---|---|---|---|---|---|---|"
+  col "$dir/flexsweep_ballasted.tsv" freq_hz > "$tmp/f"
+  for t in ballasted slab; do
+    col "$dir/flexsweep_$t.tsv" ws1_ratio > "$tmp/w_$t"
+    col "$dir/flexsweep_$t.tsv" body1_acc_ratio > "$tmp/b_$t"
+  done
+  # the rigid sweep's rows at the same frequencies
+  awk -F'\t' 'NR == FNR { f[$1 + 0] = 1; next } /^#/ { next } !h++ { for (i = 1; i <= NF; i++) k[$i] = i; next }
+    ($1 + 0) in f { print $k["ws1_ratio"] "\t" $k["body1_acc_ratio"] }' "$tmp/f" "$dir/sweep_case3-straight.tsv" > "$tmp/r"
+  paste "$tmp/f" "$tmp/r" "$tmp/w_ballasted" "$tmp/w_slab" "$tmp/b_ballasted" "$tmp/b_slab" |
+    awk -F'\t' '{ printf "| %s | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g |\n", $1, $2, $4, $5, $3, $6, $7 }'
+  echo
+  for t in ballasted slab; do
+    awk -v t="$t" '/^# structure.type / { sub(/^# structure.type [a-z]*, coupling contact: /, ""); w = $0 }
+      /^# simulated / { sub(/^# /, ""); n = $0 }
+      END { printf "%s: %s; %s.  \n", t, w, n }' "$dir/flexsweep_$t.tsv"
+  done
 }
 table_train5() { cat "$dir/train5_table.md"; }
 # the train's body-yaw mode against the inter-car yaw damper (train_yawdamp.tsv)

@@ -20,3 +20,26 @@ if sh scripts/readme_results.sh "$F" --check bands comfort steady fixes yawdamp 
 else
   notok "README result tables drifted: $(head -c 600 "$T/drift" | tr '\n' ' ')"
 fi
+
+# Case 3's sweeps on flexible track (issue #16): made in build/fig, or found
+# current there (about 2 minutes of CPU when not), and the README's flexsweep
+# table compared with them.  Not in a sanitizer build (the same code as
+# tests/cli_sweep_flex.sh runs there, on shorter measurements).
+if [ -n "${SANITIZE:-}" ]; then
+  echo "skip - flexible-track sweeps in a sanitizer build (the normal build checks their drift)"
+  exit 0
+fi
+G=build/fig
+# shellcheck disable=SC2086
+if env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL "$MAKE" -j2 -s --no-print-directory FIGDIR="$G" \
+     SANITIZE="${SANITIZE:-}" "$G/sweep_case3-straight.tsv" "$G/flexsweep_ballasted.tsv" \
+     "$G/flexsweep_slab.tsv" > "$T/make.log" 2>&1; then
+  ok "figure rules ran Case 3's sweeps on rigid, ballasted and slab track (or found them current in $G)"
+else
+  notok "flexible-track sweeps: $(tail -n 3 "$T/make.log" | tr '\n' ' ')"
+fi
+if sh scripts/readme_results.sh "$G" --check flexsweep > "$T/drift" 2>&1; then
+  ok "README flexible-track sweep table matches the pipeline's outputs"
+else
+  notok "README flexible-track sweep table drifted: $(head -c 600 "$T/drift" | tr '\n' ' ')"
+fi

@@ -62,6 +62,16 @@ compare "$T/f.tsv" "$T/r.tsv" "$ACC" 1
 compare "$T/fl.tsv" "$T/rl.tsv" "$WS,$ACC" 0.01
 verdict "rigid limit like for like (5 Hz, primary.cz = 0): every transmissibility within 1 %"
 
+# The table does not depend on the number of threads (each frequency its own
+# structure, window and coupling).
+tiny="-s structure.length=36 -s sweep.settle_s=0.2 -s sweep.window_s=0.2 -s sweep.max_windows=2"
+# shellcheck disable=SC2086
+OMP_NUM_THREADS=1 "$B/sweep" -p analyses/case3-straight.ini $FLEX $tiny --freqs 5,8 -o "$T/t1.tsv" 2>/dev/null
+# shellcheck disable=SC2086
+OMP_NUM_THREADS=2 "$B/sweep" -p analyses/case3-straight.ini $FLEX $tiny --freqs 5,8 -o "$T/t2.tsv" 2>/dev/null
+[ "$(body "$T/t1.tsv")" = "$(body "$T/t2.tsv")" ] && [ "$(body "$T/t1.tsv" | wc -l)" -eq 3 ]
+verdict "one thread and two give the same table"
+
 # Refused set-ups: exit 2, one line naming the key, no output file.
 # shellcheck disable=SC2086
 expect_rejected "seed coupling on a structure" structure.coupling "$B/sweep" -s structure.type=ballasted --freqs 2

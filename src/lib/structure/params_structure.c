@@ -11,7 +11,8 @@ const ld_param_def ld_params_structure[] = {
     {"structure.type", LD_PARAM_CHOICE, "-", "rigid", 0, 0, 0, "rigid|ballasted|slab",
      "track structure: rigid (the vehicle models' track, no structure), ballasted (seed 000 "
      "element) or slab (seed 002 element)"},
-    NUM("structure.length", "m", "60", 1, 5000, 0, "length of the modelled track"),
+    NUM("structure.length", "m", "60", 1, 5000, 0,
+        "length of the modelled track (sweep: of the moving window that travels with the car)"),
     {"structure.ends", LD_PARAM_CHOICE, "-", "semi-infinite", 0, 0, 0,
      "semi-infinite|free|clamped",
      "track ends: semi-infinite (static end stiffness of a semi-infinite beam on the "
