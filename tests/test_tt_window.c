@@ -331,6 +331,24 @@ static void independence(void **state)
     assert_true(dq[1] <= dq[0] && dz[1] <= dz[0]);
 }
 
+/* The same on the slab track: a shift moves a whole slab (4.8 m). */
+static void independence_slab(void **state)
+{
+    (void)state;
+    static const char *const sets[] = {RUN, "structure.type=slab", NULL};
+    static rec fixed, win;
+    drive(sets, 48, 1, 40, 5000, &win, 0);
+    drive(sets, 96, 0, 40, 5000, &fixed, 0);
+    gap g = compare(&win, &fixed);
+    printf("slab, window 48 m: %zu shifts; ", win.shifts);
+    report("48 m window vs 96 m fixed", &g, Q0_of(&fixed));
+    assert_true(win.shifts >= 5);
+    assert_true(g.yr > 1e-3 && g.Qr > 1e3 && g.zr > 3e-4);
+    /* measured: 5e-11 of the lateral motion, 1.0e-6 of Q0, 1.3e-7 of the
+     * rail's deflection (the slab's window ends reach further); margin 3 */
+    assert_true(g.y <= 1e-9 * g.yr && g.Q <= 3e-6 * Q0_of(&fixed) && g.z <= 4e-7 * g.zr);
+}
+
 /* The rigid limit over many shifts: the structure 1e4 times stiffer
  * (test_tt_contact.c's keys) carries the car as the rigid-track model does,
  * like for like (primary.cz = 0 in both, the contact mode's roll inertia
@@ -368,6 +386,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(numbering),
         cmocka_unit_test(independence),
+        cmocka_unit_test(independence_slab),
         cmocka_unit_test(rigid_limit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
