@@ -62,6 +62,7 @@ w p_inf.txt    '-70 -9\n-60 -10\n-50 inf\n-40 -13\n-30 -14\n-20 -15\n-10 -16\n0 
 w p_nul.txt    '-70 -9\n-60 -10\000\n-50 -11\n-40 -13\n-30 -14\n-20 -15\n-10 -16\n0 -17\n'
 mkdir -p "$T/adir"
 w prof.ini "[contact]\nwheel_profile = $T/p_back.txt\n"
+w ezone.ini   '[structure]\ntype = slab\nlength = 48\n\nend_zone = 24\n'
 
 table() {
 cat <<'EOF'
@@ -124,6 +125,7 @@ trackgeom|non-monotonic irregularity|+ -s irregularity.type=file -s irregularity
 trackgeom|non-numeric irregularity|+ -s irregularity.type=file -s irregularity.file=@/x_cell.txt|(--set irregularity.file: irregularity.file: )?@/x_cell.txt:3: 'one' is not a finite number
 trackgeom|three-column irregularity|+ -s irregularity.type=file -s irregularity.file=@/x_three.txt|(--set irregularity.file: irregularity.file: )?@/x_three.txt:2: expected 2 columns
 trackgeom|NUL in irregularity file|+ -s irregularity.type=file -s irregularity.file=@/x_nul.txt|(--set irregularity.file: irregularity.file: )?@/x_nul.txt:4: NUL byte
+simulate|end zones covering the structure|-p @/ezone.ini --summary|@/ezone.ini:5: structure.end_zone: 2 x 24 m leaves nothing of the structure \(length 48 m\)
 trackdyn|no analysis|-p data/tracks/ballasted-zhai2004.ini|need one of --static, --receptance
 trackdyn|rigid structure|--static --load x=1,P=1|default: structure.type: rigid track has no structure
 trackdyn|two analyses|+ --modes|--static, --receptance, --moving-load, --modes and --accuracy exclude each other

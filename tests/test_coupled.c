@@ -626,11 +626,18 @@ static void convergence(void **state)
  * from the rail's motion at the end without its mass (before: 27 % of Q0 here,
  * 2.4 Q0 at 200 km/h on seed 002's slab track).  Every wheel load stays
  * within 20 % of Q0 (measured 2.3 %: the ends' own transients as a wheel
- * leaves the rigid ground or the rail). */
+ * leaves the rigid ground or the rail).
+ *
+ * The end zones (structure.end_zone, ld_tt_end_zone): the transients are
+ * confined to them.  Outside them (what --summary counts) the largest load
+ * swing is within 10 % of the largest in the middle third of the track,
+ * where no end is within 12 m; inside them it is at least 1.5 times that
+ * (so the zone holds a transient and the bound is not empty). */
 typedef struct {
     const ld_tt *tt;
     double off[4], Q0, V, L, dt, s0, worst, at;
     unsigned long crossing;
+    double zone, in_zone, counted, mid, at_counted;
 } ends_rec;
 
 static int ends_sample(const ld_tt_sample *s, void *user)
@@ -647,6 +654,16 @@ static int ends_sample(const ld_tt_sample *s, void *user)
                 e->worst = d;
                 e->at = x;
             }
+            if (x < 0 || x > e->L)
+                continue;
+            if (x < e->zone || x > e->L - e->zone) {
+                e->in_zone = fmax(e->in_zone, d);
+            } else if (d > e->counted) {
+                e->counted = d;
+                e->at_counted = x;
+            }
+            if (x >= e->L / 3 && x <= 2 * e->L / 3)
+                e->mid = fmax(e->mid, d);
         }
     }
     return 0;
@@ -657,7 +674,8 @@ static void ends_crossing(void **state)
     (void)state;
     const char *const more[] = {"integrator.track_dt=2e-4", NULL};
     ld_tt *tt = build(base, more);
-    ends_rec e = {tt, {0}, ld_tt_wheel_load(tt, 0), ld_tt_speed(tt), 36, ld_tt_dt(tt), 0, 0, 0, 0};
+    ends_rec e = {tt, {0}, ld_tt_wheel_load(tt, 0), ld_tt_speed(tt), 36, ld_tt_dt(tt), 0, 0, 0, 0,
+                  ld_tt_end_zone(tt), 0, 0, 0, 0};
     axles(tt, e.off);
     /* 36 m and the axle spacings are whole numbers of steps V dt: every axle
      * is 0.2 V dt before the end at one sample */
@@ -667,8 +685,13 @@ static void ends_crossing(void **state)
     print_message("ends: wheel loads within %.2f %% of Q0 (largest at x = %.2f m), %lu samples "
                   "of a wheel just before the far end\n",
                   100 * e.worst, e.at, e.crossing);
+    print_message("ends: end zones of %g m: %.3f %% of Q0 inside them, %.3f %% outside (at x = "
+                  "%.2f m), %.3f %% in the middle third\n",
+                  e.zone, 100 * e.in_zone, 100 * e.counted, e.at_counted, 100 * e.mid);
     assert_true(e.crossing >= 4);
     assert_true(e.worst < 0.2);
+    assert_true(e.counted <= 1.1 * e.mid);
+    assert_true(e.in_zone >= 1.5 * e.mid);
     ld_tt_free(tt);
 }
 

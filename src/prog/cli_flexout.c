@@ -71,8 +71,8 @@ void cli_flexsum_wheels(cli_flexsum *s, const ld_vehicle_sample *c, const double
 {
     for (int a = 0; a < 4; a++) {
         double x = c->s - off[a];
-        if (x < 0 || x > L)
-            continue; /* on the ground beyond the structure */
+        if (x < s->end_zone || x > L - s->end_zone)
+            continue; /* on the ground beyond the structure, or crossing an end */
         for (int w = 0; w < 2; w++) {
             upd(&s->max[4], 1e-3 * c->Y[a][w]);
             upd(&s->max[5], 1e-3 * c->Q[a][w]);

@@ -26,6 +26,8 @@ double cli_flex_sample_dt(double rate_hz, double dt);
 enum { CLI_FLEXSUM_N = 12 };
 typedef struct {
     size_t ncars;
+    double end_zone; /* m (structure.end_zone; 0 after init): a wheel within it of an
+                        end of the structure is not counted */
     double max[CLI_FLEXSUM_N];
     double *acc; /* floor records, 4 per car per sample (ay1 ay2 az1 az2) */
     size_t nsmp, cap;
@@ -36,8 +38,9 @@ void cli_flexsum_free(cli_flexsum *s);
 /* One sample's probe values (LD_TT_NPROBE, in the names' order). */
 void cli_flexsum_probe(cli_flexsum *s, const double *probe);
 /* One car's wheels at a sample: those whose axle (c->s - off[a], off the
- * axle offsets behind the leading axle) is on the structure 0 .. L count
- * for the wheel-rail maxima. */
+ * axle offsets behind the leading axle) is on the structure, end_zone .. L -
+ * end_zone, count for the wheel-rail maxima (off the structure a wheel is on
+ * rigid ground; within end_zone of an end its load swings as it crosses). */
 void cli_flexsum_wheels(cli_flexsum *s, const ld_vehicle_sample *c, const double off[4], double L);
 /* One sample's floor accelerations of every car: car[k].body_ay and az[2 k],
  * az[2 k + 1] (vertical, + up); an ld_error code when out of memory. */

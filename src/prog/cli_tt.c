@@ -89,6 +89,7 @@ int cli_tt_simulate(FILE *f, const ld_params *p, int summary, int stats)
     const ld_train *t = ld_tt_train(tt);
     run r = {.f = f, .tt = tt, .ncars = ld_train_ncars(t), .summary = summary};
     cli_flexsum_init(&r.sum, r.ncars);
+    r.sum.end_zone = ld_tt_end_zone(tt);
     int rc = LD_OK;
     if (r.ncars > 64) {
         rc = ld_error(LD_EINPUT, "train.cars: at most 64 cars on a flexible structure");

@@ -109,7 +109,8 @@ static const cli_prog info = {
         "--summary: instead of the history one row of maxima (seeds' Table 1): columns\n"
         "lat_rail_disp_mm, vert_rail_disp_mm, lat_slp_disp_mm, vert_slp_disp_mm (probe),\n"
         "lat_wr_force_kN, vert_wr_force_kN, derail_factor (|Y|/Q), load_reduction (dQ/Q)\n"
-        "over the wheels on the structure, lat_body_acc, vert_body_acc (m/s^2),\n"
+        "over the wheels on the structure farther than structure.end_zone from its\n"
+        "ends, lat_body_acc, vert_body_acc (m/s^2),\n"
         "sperling_lat, sperling_vert (Wz of the floor records) over all cars.\n",
     .options = "  --steady              steady curving instead of a time history\n"
                "  --describe            list the states\n"

@@ -99,6 +99,13 @@ ld_tt *ld_tt_from_params(const ld_params *p)
     tt->V = ld_train_speed(tt->train);
     tt->dt = ld_params_num(p, "integrator.track_dt");
     tt->L = ld_structure_length(tt->s);
+    tt->end_zone = ld_params_num(p, "structure.end_zone");
+    if (2 * tt->end_zone >= tt->L) {
+        rc = ld_params_error(p, "structure.end_zone",
+                             "2 x %g m leaves nothing of the structure (length %g m) to --summary",
+                             tt->end_zone, tt->L);
+        goto fail;
+    }
     tt->b0 = ld_params_num(p, "track.rail_spacing") / 2;
     tt->nt = ld_structure_ndof(tt->s);
     tt->kd = ld_band_kd(ld_structure_stiffness(tt->s));
@@ -180,6 +187,7 @@ double ld_tt_dt(const ld_tt *tt) { return tt->dt; }
 double ld_tt_speed(const ld_tt *tt) { return tt->V; }
 double ld_tt_probe_x(const ld_tt *tt) { return tt->probe_x; }
 double ld_tt_wheel_load(const ld_tt *tt, size_t car) { return tt->veh.Q0[car]; }
+double ld_tt_end_zone(const ld_tt *tt) { return tt->end_zone; }
 size_t ld_tt_car_offset(const ld_tt *tt, size_t car) { return tt->nt + TT_CAR * car; }
 
 void ld_tt_prescribe_bogies(ld_tt *tt, ld_tt_bogie_fn fn, void *ctx)

@@ -78,6 +78,14 @@ enum {
     LD_TT_YDNODE = 3 * LD_TT_BODY_DOFS,
     LD_TT_CAR_DOFS = LD_TT_YDNODE + 4
 };
+/* structure.end_zone (m): simulate --summary counts a wheel's forces only
+ * at end_zone <= x <= length - end_zone.  Within it a wheel's load swings
+ * by up to 8 % of Q0 as it moves from the rigid ground beyond an end onto
+ * the rail or back: the ground holds it at the end's static deflection
+ * under its own load (at rest), the rail takes it at the rail's moving
+ * deflection there, and the structure's end (semi-infinite end springs plus
+ * a whole support at the end node) is 12 % stiffer than its interior. */
+double ld_tt_end_zone(const ld_tt *tt);
 /* Static wheel load of car k (each wheel), N. */
 double ld_tt_wheel_load(const ld_tt *tt, size_t car);
 

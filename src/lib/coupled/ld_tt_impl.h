@@ -66,6 +66,7 @@ struct ld_tt {
     ld_hunt *hunt;      /* the hunting wave (hunting.*), NULL when none */
     int coupling;       /* 0 seed, 1 contact */
     double V, dt, b0, L;
+    double end_zone;    /* structure.end_zone, m */
     size_t nt, kd, nv, n, nws;
     tt_veh veh;
     tt_ws *ws;

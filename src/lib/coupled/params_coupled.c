@@ -11,5 +11,10 @@ const ld_param_def ld_params_coupled[] = {
     {"structure.probe_x", LD_PARAM_NUM, "m", "-1", -1, 5000, 0, NULL,
      "probe position along the structure for simulate's probe_* columns, snapped to the "
      "nearest support node; -1: the support nearest the middle"},
+    {"structure.end_zone", LD_PARAM_NUM, "m", "5", 0, 5000, 0, NULL,
+     "simulate --summary leaves a wheel out of the wheel-rail force maxima (Y, Q, Y/Q, dQ/Q) "
+     "while it is within this distance of either end of the structure: there its load swings "
+     "as it leaves the rigid ground or the rail (measured 3.5 m at the entry, 2.5 m at the "
+     "exit, including the bogie's other wheelset; README Seed cases)"},
     {NULL, 0, NULL, NULL, 0, 0, 0, NULL, NULL},
 };
