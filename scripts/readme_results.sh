@@ -10,13 +10,15 @@
 # train_yawdamp.tsv (yawdamp), design_optimum.tsv and design_cscan.tsv (design), seeds_comparison.tsv and
 # seeds_explain.tsv (seeds, seednotes: issue #16, through scripts/seeds_readme.sh).
 # The table before and after issue #11's fixes (fixes) is scripts/fix_table.sh's
-# from data/results/fixes_*.tsv (scripts/fix_numbers.sh's rows).
+# from data/results/fixes_*.tsv (scripts/fix_numbers.sh's rows).  The seed cases'
+# timing (benchseeds) is data/results/bench_seeds.tsv, scripts/bench_seeds.sh's
+# medians (BENCH_SEEDS_OUT, OLD_BINDIR: before and after, alternated).
 # --check compares instead of writing; NAMEs pick tables (default all).
 set -eu
 dir=$1; shift
 check=0
 [ "${1:-}" = --check ] && { check=1; shift; }
-names=${*:-bands comfort steady sweep flexsweep train5 yawdamp design seeds seednotes fixes}
+names=${*:-bands comfort steady sweep flexsweep train5 yawdamp design seeds seednotes fixes benchseeds}
 cases="case1-r2000 case2-r5000 case3-straight"
 label() { case $1 in case1-r2000) echo "1: R 2000 m" ;; case2-r5000) echo "2: R 5000 m" ;; *) echo "3: straight" ;; esac; }
 # col FILE NAME: the column NAME of a TSV table (comments skipped)
@@ -108,6 +110,23 @@ table_design() {
 table_seeds() { sh scripts/seeds_readme.sh table "$dir"; }
 table_seednotes() { sh scripts/seeds_readme.sh notes "$dir"; }
 table_fixes() { sh scripts/fix_table.sh; }
+# the seed cases' CPU time before and after the last solver change (bench_seeds.tsv)
+table_benchseeds() {
+  echo "| case | solver | solver CPU: median (range) | runs | a step | CPU / simulated time | process CPU | wall | load average | \`--summary\` against the first run before |"
+  echo "|---|---|---|---|---|---|---|---|---|---|"
+  awk -F'\t' '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) k[$i] = i; next }
+    { c = $k["case"]; b = $k["build"]; t = $k["solver_cpu_s"]
+      if (b == "old") o[c] = t; else w[c] = t
+      if (!(c in seen)) { seen[c] = 1; order[++nc] = c }
+      printf "| seed %s | %s | %.1f s (%.1f–%.1f) | %d | %.3f ms | %.2f× | %.1f s | %.1f s | %s–%s | %s |\n", c,
+        b == "old" ? "before" : "now", t, $k["solver_cpu_min_s"], $k["solver_cpu_max_s"], $k["runs"],
+        $k["ms_per_step"], $k["cpu_over_simulated"], $k["process_cpu_s"], $k["wall_s"],
+        $k["load_min"], $k["load_max"], $k["summary_rel_diff"] == 0 ? "equal" : "within " $k["summary_rel_diff"] }
+    END { for (i = 1; i <= nc; i++) { c = order[i]
+            if ((c in o) && (c in w))
+              printf "| seed %s | before / now | %.2f× (medians) | | | | | | | |\n", c, o[c] / w[c] } }' \
+    data/results/bench_seeds.tsv
+}
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

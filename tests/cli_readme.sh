@@ -15,8 +15,8 @@ if env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL "$MAKE" -s --no-print-directory FIGDI
 else
   notok "figure rules for the README tables: $(tail -n 3 "$T/make.log")"
 fi
-if sh scripts/readme_results.sh "$F" --check bands comfort steady fixes yawdamp > "$T/drift" 2>&1; then
-  ok "README band powers, comfort, steady-curving, before/after and train yaw-damper tables match the pipeline's outputs"
+if sh scripts/readme_results.sh "$F" --check bands comfort steady fixes yawdamp benchseeds > "$T/drift" 2>&1; then
+  ok "README band powers, comfort, steady-curving, before/after, train yaw-damper and seed timing tables match the pipeline's outputs"
 else
   notok "README result tables drifted: $(head -c 600 "$T/drift" | tr '\n' ' ')"
 fi

@@ -213,14 +213,16 @@ void tt_place(ld_tt *tt, double s_lead)
             continue;
         const int rail[4] = {LD_RAIL_RIGHT, LD_RAIL_LEFT, LD_RAIL_RIGHT, LD_RAIL_LEFT};
         const int dir[4] = {LD_DIR_VERTICAL, LD_DIR_VERTICAL, LD_DIR_LATERAL, LD_DIR_LATERAL};
-        size_t p = (size_t)-1;
         for (int a = 0; a < 4; a++) {
             ld_structure_shape(tt->s, ps->x, rail[a], dir[a], 0, ps->idx[a], ps->N[a]);
-            for (int t = 0; t < 4; t++)
-                if (ps->idx[a][t] < p)
-                    p = ps->idx[a][t];
+            size_t p = (size_t)-1;
+            for (int t = 0; t < 4; t++) {
+                ps->pidx[a][t] = tt->perm[ps->idx[a][t]];
+                if (ps->pidx[a][t] < p)
+                    p = ps->pidx[a][t];
+            }
+            ps->pa[a] = p;
         }
-        ps->p = p;
     }
 }
 

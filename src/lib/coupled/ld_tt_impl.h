@@ -44,7 +44,9 @@ typedef struct {
     double x;
     size_t idx[TT_G][4];
     double N[TT_G][4];
-    size_t p;            /* first track unknown it touches (window start) */
+    /* in the solver's order of the track unknowns (tt->perm): the unknowns
+     * and each coordinate's window start (the first it touches) */
+    size_t pidx[TT_G][4], pa[TT_G];
 } tt_pos;
 
 typedef struct {
@@ -87,7 +89,23 @@ struct ld_tt {
     ld_so_scheme scheme;
     double c[3];
     int cvalid;
+    /* the solver's order of the track unknowns: the decoupled groups of the
+     * structure (connected components of M, C, K: vertical, lateral, axial,
+     * torsion) one after the other, each in the structure's order; perm[i]
+     * is unknown i's place, the bands Mp, Cp, Kp the matrices in that order
+     * (band pkd) */
+    size_t *perm, pkd;
+    ld_band *Mp, *Cp, *Kp;
+    double *bp;          /* nt: a track vector in that order */
+    size_t ncomp, *cs;   /* the groups: [cs[c], cs[c + 1]) in that order */
     ld_band_chol *chol;
+    /* the factor U (A = U^T U, dpbtrf) packed for the sweeps (tt_sweep_*):
+     * row j's entries U(j, j+1 .. j+rn[j]) from ur + rp[j] (zeros where the
+     * envelope has a gap), column j's U(cf[j] .. j-1, j) from uc + cp[j] -
+     * cf[j], the diagonal's reciprocals */
+    double *ur, *uc, *udi;
+    unsigned *rn;
+    size_t *rp, *cp, *cf, ucap, rcap;
     size_t win;          /* truncation window of the wheel-point solves */
     double *F, *X, *P;   /* nv x nv effective vehicle matrix (factor), X = F^-1 E^T (nv x 4 nws),
                             P = E X (4 nws x 4 nws) */

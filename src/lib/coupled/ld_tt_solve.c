@@ -16,15 +16,25 @@
  *
  * (Z^T y' = B A^-1 b_u), so a solve sweeps the track twice, U^-T and U^-1.
  *
+ * The track's unknowns are solved in another order than the structure's
+ * (order_track): its decoupled groups one after the other (on the slab
+ * track of seed 002: vertical 6650 unknowns, lateral 3926, the rails' axial
+ * and torsion 641 each), so the factor's band is 17 instead of 32 and its
+ * profile 8.9 a column instead of 22; the groups' triangular sweeps are
+ * chains (each unknown waits for the one before), so the full sweeps run
+ * the groups' chains side by side (tt_sweep: one unknown of each in turn).
+ *
  * The columns of Z are triangular solves over a window from the
- * wheel's first unknown: U^-T decays exponentially away from the diagonal
+ * wheel's first unknown (one window per wheel-point coordinate: a
+ * coordinate's unknowns are in one group): U^-T decays exponentially away from the diagonal
  * when A is diagonally dominant (K + a0 M at small steps); the window is
  * where a column has decayed below 1e-16 of its peak (measured on the
  * factor once per step size), so nothing is dropped that rounding would
  * keep (tests/test_coupled.c solver_residual: the full system's residual).
  *
  * Cost: a step's work is the two triangular sweeps over the track (the
- * factor's profile), the sparse products with M and C, per wheelset its
+ * factor's profile, in the solver's order), the sparse products with M and
+ * C, per wheelset its
  * window, and the dense LU of I + G D' (4 a wheelset on the structure).
  * Z is linear in the shape functions: Z = sum N_t U^-T e_j over the
  * wheel's unknowns j, and those columns U^-T e_j are computed once per
@@ -52,10 +62,111 @@
 #define DECAY 1e-16
 #define POOL_MAX ((size_t)64 << 20) /* bytes */
 
+static size_t uf_find(size_t *up, size_t i)
+{
+    while (up[i] != i)
+        i = up[i] = up[up[i]];
+    return i;
+}
+
+/* The solver's order of the track unknowns (tt->perm) and the track
+ * matrices in it: the connected components of the pattern of M, C and K,
+ * by their first unknown, each in the structure's order.  The structure
+ * numbers node by node, so its band holds all of a node's unknowns; its
+ * groups (vertical: rails W, W' and the slab or sleeper heave and roll;
+ * lateral; axial; torsion) do not couple, and in this order each has the
+ * band of its own unknowns: the factor's profile and the wheel windows are
+ * shorter, the arithmetic is the same (the blocks' zeros are exact). */
+static int order_track(ld_tt *tt)
+{
+    size_t nt = tt->nt, kd = tt->kd;
+    const ld_band *A[3] = {ld_structure_mass(tt->s), ld_structure_damping(tt->s),
+                           ld_structure_stiffness(tt->s)};
+    size_t *up = malloc(nt * sizeof *up), *first = malloc(nt * sizeof *first);
+    size_t *cnt = calloc(nt + 1, sizeof *cnt);
+    tt->perm = malloc(nt * sizeof *tt->perm);
+    if (!up || !first || !cnt || !tt->perm) {
+        free(up);
+        free(first);
+        free(cnt);
+        return ld_error(LD_ENOMEM, "coupled: out of memory for the solver");
+    }
+    for (size_t i = 0; i < nt; i++)
+        up[i] = i;
+    for (size_t i = 0; i < nt; i++)
+        for (size_t j = i + 1; j <= i + kd && j < nt; j++)
+            for (int k = 0; k < 3; k++)
+                if (ld_band_get(A[k], i, j) != 0) {
+                    size_t a = uf_find(up, i), b = uf_find(up, j);
+                    if (a != b)
+                        up[a > b ? a : b] = a < b ? a : b; /* the root is the first unknown */
+                    break;
+                }
+    /* component sizes by root, then their starts in the order of their roots */
+    for (size_t i = 0; i < nt; i++)
+        cnt[uf_find(up, i)]++;
+    size_t at = 0, nc = 0;
+    for (size_t i = 0; i < nt; i++)
+        nc += cnt[i] != 0;
+    tt->cs = malloc((nc + 1) * sizeof *tt->cs);
+    if (!tt->cs) {
+        free(up);
+        free(first);
+        free(cnt);
+        return ld_error(LD_ENOMEM, "coupled: out of memory for the solver");
+    }
+    tt->ncomp = 0;
+    for (size_t i = 0; i < nt; i++) {
+        first[i] = at;
+        if (cnt[i])
+            tt->cs[tt->ncomp++] = at;
+        at += cnt[i];
+    }
+    tt->cs[tt->ncomp] = nt;
+    for (size_t i = 0; i < nt; i++)
+        tt->perm[i] = first[uf_find(up, i)]++;
+    free(up);
+    free(first);
+    free(cnt);
+    size_t pkd = 0;
+    for (size_t i = 0; i < nt; i++)
+        for (size_t j = i + 1; j <= i + kd && j < nt; j++)
+            for (int k = 0; k < 3; k++)
+                if (ld_band_get(A[k], i, j) != 0) {
+                    size_t a = tt->perm[i], b = tt->perm[j], d = a > b ? a - b : b - a;
+                    if (d > pkd)
+                        pkd = d;
+                    break;
+                }
+    tt->pkd = pkd;
+    ld_band **B[3] = {&tt->Mp, &tt->Cp, &tt->Kp};
+    for (int k = 0; k < 3; k++) {
+        if (!(*B[k] = ld_band_alloc(nt, pkd)))
+            return ld_error(LD_ENOMEM, "coupled: out of memory for the solver");
+        for (size_t i = 0; i < nt; i++)
+            for (size_t j = i; j <= i + kd && j < nt; j++) {
+                double v = ld_band_get(A[k], i, j);
+                int rc;
+                if (v != 0 && (rc = ld_band_add(*B[k], tt->perm[i], tt->perm[j], v)))
+                    return rc;
+            }
+    }
+    return LD_OK;
+}
+
 int tt_solve_alloc(ld_tt *tt)
 {
     size_t m = TT_G * tt->nws, nv = tt->nv;
-    tt->chol = ld_band_chol_alloc(tt->nt, tt->kd);
+    int rc = order_track(tt);
+    if (rc)
+        return rc;
+    tt->chol = ld_band_chol_alloc(tt->nt, tt->pkd);
+    tt->bp = malloc(tt->nt * sizeof *tt->bp);
+    tt->udi = malloc(tt->nt * sizeof *tt->udi);
+    tt->rn = malloc(tt->nt * sizeof *tt->rn);
+    tt->rp = malloc(tt->nt * sizeof *tt->rp);
+    tt->cp = malloc(tt->nt * sizeof *tt->cp);
+    tt->cf = malloc(tt->nt * sizeof *tt->cf);
     tt->F = calloc(nv * nv, sizeof *tt->F);
     tt->X = calloc(nv * m, sizeof *tt->X);
     tt->P = calloc(m * m, sizeof *tt->P);
@@ -83,7 +194,8 @@ int tt_solve_alloc(ld_tt *tt)
     if (!tt->chol || !tt->F || !tt->X || !tt->P || !tt->E || !tt->Z || !tt->act || !tt->G ||
         !tt->S || !tt->Dp || !tt->r || !tt->h || !tt->lam || !tt->gv || !tt->tmpv || !tt->yv ||
         !tt->tmpt || !tt->ipiv || !tt->gnz || !tt->Mk || !tt->Ck || !tt->Kk || !tt->zc_slot ||
-        !tt->touch || !tt->trank)
+        !tt->touch || !tt->trank || !tt->bp || !tt->udi || !tt->rn || !tt->rp || !tt->cp ||
+        !tt->cf)
         return ld_error(LD_ENOMEM, "coupled: out of memory for the solver");
     /* the track unknowns a wheel point can touch: every element's, both rails,
      * vertical and lateral */
@@ -97,7 +209,7 @@ int tt_solve_alloc(ld_tt *tt)
                 ld_structure_shape(tt->s, x, r ? LD_RAIL_LEFT : LD_RAIL_RIGHT,
                                    d ? LD_DIR_LATERAL : LD_DIR_VERTICAL, 0, idx, N);
                 for (int t = 0; t < 4; t++)
-                    tt->touch[idx[t]] = 1;
+                    tt->touch[tt->perm[idx[t]]] = 1;
             }
     }
     tt->ntouch = 0;
@@ -113,6 +225,19 @@ int tt_solve_alloc(ld_tt *tt)
 void tt_solve_free(ld_tt *tt)
 {
     ld_band_chol_free(tt->chol);
+    ld_band_free(tt->Mp);
+    ld_band_free(tt->Cp);
+    ld_band_free(tt->Kp);
+    free(tt->perm);
+    free(tt->bp);
+    free(tt->cs);
+    free(tt->ur);
+    free(tt->uc);
+    free(tt->udi);
+    free(tt->rn);
+    free(tt->rp);
+    free(tt->cp);
+    free(tt->cf);
     double *b[] = {tt->F,  tt->X,   tt->P,    tt->E,  tt->Z,  tt->G,  tt->S,  tt->Dp,
                    tt->r,  tt->h,   tt->lam,  tt->gv, tt->tmpv, tt->yv, tt->tmpt, tt->Mk,
                    tt->Ck, tt->Kk, tt->zc, tt->ai};
@@ -199,23 +324,148 @@ static int sys_apply(void *ctx, double cm, double cc, double ck, const double *x
     return LD_OK;
 }
 
+/* ---- the triangular sweeps (tt_sweep) -------------------------------------------
+ * With A = U^T U: z := U^-T z row by row (each finished unknown taken out of
+ * the rows after it) and z := U^-1 z column by column.  A sweep is a chain:
+ * each unknown waits for the one before it, so its time is the chain's
+ * latency, not its arithmetic.  The groups do not couple, so the full sweeps
+ * run their chains side by side (one unknown of each group in turn). */
+static int pack_factor(ld_tt *tt)
+{
+    size_t nt = tt->nt, kd = tt->pkd, ld = kd + 1, ct = 0, rt = 0;
+    const double *ab = ld_band_chol_data(tt->chol); /* U(i, j) at ab[kd + i - j + j ld] */
+    for (size_t j = 0; j < nt; j++) {
+        size_t f = j > kd ? j - kd : 0;
+        while (f < j && ab[kd + f - j + j * ld] == 0)
+            f++;
+        tt->cf[j] = f;
+        tt->cp[j] = ct;
+        ct += j - f;
+        tt->udi[j] = 1 / ab[kd + j * ld];
+    }
+    for (size_t j = 0; j < nt; j++) {
+        size_t r = 0;
+        for (size_t k = j + kd < nt - 1 ? j + kd : nt - 1; k > j; k--)
+            if (tt->cf[k] <= j) {
+                r = k - j;
+                break;
+            }
+        tt->rn[j] = (unsigned)r;
+        tt->rp[j] = rt;
+        rt += r;
+    }
+    if (ct > tt->ucap || rt > tt->rcap) {
+        double *uc = realloc(tt->uc, (ct ? ct : 1) * sizeof *uc);
+        if (uc)
+            tt->uc = uc;
+        double *ur = realloc(tt->ur, (rt ? rt : 1) * sizeof *ur);
+        if (ur)
+            tt->ur = ur;
+        if (!uc || !ur)
+            return ld_error(LD_ENOMEM, "coupled: out of memory for the solver");
+        tt->ucap = ct;
+        tt->rcap = rt;
+    }
+    for (size_t j = 0; j < nt; j++) {
+        for (size_t i = tt->cf[j]; i < j; i++)
+            tt->uc[tt->cp[j] + i - tt->cf[j]] = ab[kd + i - j + j * ld];
+        for (size_t k = j + 1; k <= j + tt->rn[j]; k++)
+            tt->ur[tt->rp[j] + k - j - 1] = ab[kd + j - k + k * ld];
+    }
+    return LD_OK;
+}
+
+/* One unknown j of z := U^-T z over the rows before e. */
+static inline void fcol(const ld_tt *tt, size_t j, size_t e, double *restrict z)
+{
+    double x = z[j] * tt->udi[j];
+    z[j] = x;
+    size_t n = tt->rn[j] < e - j - 1 ? tt->rn[j] : e - j - 1;
+    const double *restrict r = tt->ur + tt->rp[j];
+    double *restrict zj = z + j + 1;
+#pragma omp simd
+    for (size_t t = 0; t < n; t++)
+        zj[t] -= r[t] * x;
+}
+
+/* One unknown j of z := U^-1 z over the rows from p. */
+static inline void bcol(const ld_tt *tt, size_t j, size_t p, double *restrict z)
+{
+    double x = z[j] * tt->udi[j];
+    z[j] = x;
+    size_t f = tt->cf[j] > p ? tt->cf[j] : p;
+    const double *restrict c = tt->uc + tt->cp[j] - tt->cf[j];
+#pragma omp simd
+    for (size_t i = f; i < j; i++)
+        z[i] -= c[i] * x;
+}
+
+/* z := U_pp^-T z on rows [p, p + w) (z holds them, from z[0]): one group. */
+static void sweep_fwd(const ld_tt *tt, size_t p, size_t w, double *z)
+{
+    double *zg = z - p;
+    for (size_t j = p; j < p + w; j++)
+        fcol(tt, j, p + w, zg);
+}
+
+/* The full sweeps, the groups side by side (up to 64 at a time). */
+enum { SIDE = 64 };
+
+static void sweep_fwd_all(const ld_tt *tt, double *z)
+{
+    for (size_t c0 = 0; c0 < tt->ncomp; c0 += SIDE) {
+        size_t g = tt->ncomp - c0 < SIDE ? tt->ncomp - c0 : SIDE, pos[SIDE], end[SIDE], live = g;
+        for (size_t c = 0; c < g; c++) {
+            pos[c] = tt->cs[c0 + c];
+            end[c] = tt->cs[c0 + c + 1];
+        }
+        while (live)
+            for (size_t c = 0; c < g; c++)
+                if (pos[c] < end[c]) {
+                    fcol(tt, pos[c]++, end[c], z);
+                    live -= pos[c] == end[c];
+                }
+    }
+}
+
+static void sweep_bwd_all(const ld_tt *tt, double *z)
+{
+    for (size_t c0 = 0; c0 < tt->ncomp; c0 += SIDE) {
+        size_t g = tt->ncomp - c0 < SIDE ? tt->ncomp - c0 : SIDE, pos[SIDE], beg[SIDE], live = g;
+        for (size_t c = 0; c < g; c++) {
+            pos[c] = tt->cs[c0 + c + 1];
+            beg[c] = tt->cs[c0 + c];
+        }
+        while (live)
+            for (size_t c = 0; c < g; c++)
+                if (pos[c] > beg[c]) {
+                    bcol(tt, --pos[c], beg[c], z);
+                    live -= pos[c] == beg[c];
+                }
+    }
+}
+
 /* The window of the wheel-point solves: how far a column of U^-T reaches
  * above DECAY of its peak, from a rail's vertical and lateral unknowns at
  * the structure's middle. */
 static size_t measure_window(ld_tt *tt)
 {
-    size_t nt = tt->nt, kd = tt->kd, reach = 0;
+    size_t nt = tt->nt, kd = tt->pkd, reach = 0;
     size_t node = ld_structure_nnodes(tt->s) / 2;
     double x = ld_structure_node_x(tt->s, node);
     for (int dir = 0; dir < 2; dir++) {
         size_t idx[4];
         double N[4];
         ld_structure_shape(tt->s, x, LD_RAIL_RIGHT, dir, 0, idx, N);
-        size_t p = idx[0], w = nt - p;
+        size_t p = tt->perm[idx[0]];
+        for (int t = 1; t < 4; t++)
+            if (tt->perm[idx[t]] < p)
+                p = tt->perm[idx[t]];
+        size_t w = nt - p;
         double *z = tt->tmpt;
         memset(z, 0, nt * sizeof *z);
         z[0] = 1;
-        ld_band_chol_fsolve(tt->chol, p, w, z);
+        sweep_fwd(tt, p, w, z);
         double peak = 0;
         for (size_t i = 0; i < w; i++)
             peak = fmax(peak, fabs(z[i]));
@@ -234,11 +484,10 @@ static size_t measure_window(ld_tt *tt)
 
 static int factor_fixed(ld_tt *tt, const double c[3])
 {
-    const ld_band *A[3] = {ld_structure_mass(tt->s), ld_structure_damping(tt->s),
-                           ld_structure_stiffness(tt->s)};
+    const ld_band *A[3] = {tt->Mp, tt->Cp, tt->Kp};
     tt->cvalid = 0;
     int rc = ld_band_chol_factor(tt->chol, A, c, 3);
-    if (rc)
+    if (rc || (rc = pack_factor(tt)))
         return rc;
     size_t nv = tt->nv, m = TT_G * tt->nws;
     if (!tt->mk_valid)
@@ -328,7 +577,7 @@ static const double *zcol(ld_tt *tt, size_t j)
     double *z = tt->zc + sl * tt->win;
     memset(z, 0, len * sizeof *z);
     z[0] = 1;
-    ld_band_chol_fsolve(tt->chol, j, len, z);
+    sweep_fwd(tt, j, len, z);
     return z;
 }
 
@@ -353,38 +602,39 @@ static double ainv(ld_tt *tt, size_t i, size_t j)
     return *e;
 }
 
-/* Z's columns of wheelset position ps over its window [p, p + w). */
+/* Z's columns of wheelset position ps, column a over its window [pa, pa + w)
+ * (in the solver's order) at Z + a win. */
 static int wheel_Z(ld_tt *tt, const tt_pos *ps, double *Z)
 {
-    size_t w = wlen(tt, ps->p);
     int pool = tt->zc && tt->zc_cap >= tt->win;
     for (size_t a = 0; a < TT_G; a++)
         for (int t = 0; t < 4; t++)
-            if (!tt->touch[ps->idx[a][t]])
+            if (!tt->touch[ps->pidx[a][t]])
                 pool = 0; /* not expected: every element's unknowns are marked */
-    memset(Z, 0, TT_G * w * sizeof *Z);
-    if (pool) {
-        for (size_t a = 0; a < TT_G; a++)
-            for (int t = 0; t < 4; t++) {
-                size_t j = ps->idx[a][t];
-                double N = ps->N[a][t];
-                if (N == 0)
-                    continue;
-                const double *restrict c = zcol(tt, j);
-                size_t o = j - ps->p, len = w - o;
-                double *restrict za = Z + a * w + o;
-#pragma omp simd
-                for (size_t i = 0; i < len; i++)
-                    za[i] += N * c[i];
-            }
-        return 1;
-    }
     for (size_t a = 0; a < TT_G; a++) {
-        for (int t = 0; t < 4; t++)
-            Z[a * w + ps->idx[a][t] - ps->p] += ps->N[a][t];
-        ld_band_chol_fsolve(tt->chol, ps->p, w, Z + a * w);
+        size_t p = ps->pa[a], w = wlen(tt, p);
+        double *Za = Z + a * tt->win;
+        memset(Za, 0, w * sizeof *Za);
+        if (!pool) {
+            for (int t = 0; t < 4; t++)
+                Za[ps->pidx[a][t] - p] += ps->N[a][t];
+            sweep_fwd(tt, p, w, Za);
+            continue;
+        }
+        for (int t = 0; t < 4; t++) {
+            size_t j = ps->pidx[a][t];
+            double N = ps->N[a][t];
+            if (N == 0)
+                continue;
+            const double *restrict c = zcol(tt, j);
+            size_t o = j - p, len = w - o;
+            double *restrict za = Za + o;
+#pragma omp simd
+            for (size_t i = 0; i < len; i++)
+                za[i] += N * c[i];
+        }
     }
-    return 0;
+    return pool;
 }
 
 static int sys_factor(void *ctx, double cm, double cc, double ck)
@@ -413,17 +663,18 @@ static int sys_factor(void *ctx, double cm, double cc, double ck)
     memset(tt->gnz, 0, na * na);
     for (size_t k = 0; k < na; k++) {
         const tt_pos *pk = &tt->pos[tt->act[k]];
-        size_t wk = wlen(tt, pk->p);
+        const double *Zk = tt->Z + TT_G * k * nt;
         for (size_t l = k; l < na; l++) {
             const tt_pos *pl = &tt->pos[tt->act[l]];
-            size_t wl = wlen(tt, pl->p);
-            size_t lo = pk->p > pl->p ? pk->p : pl->p;
-            size_t hi = pk->p + wk < pl->p + wl ? pk->p + wk : pl->p + wl;
-            if (lo >= hi)
-                continue;
-            tt->gnz[k * na + l] = tt->gnz[l * na + k] = 1;
+            const double *Zl = tt->Z + TT_G * l * nt;
             for (size_t a = 0; a < TT_G; a++)
                 for (size_t b = 0; b < TT_G; b++) {
+                    size_t pa = pk->pa[a], pb = pl->pa[b];
+                    size_t lo = pa > pb ? pa : pb;
+                    size_t ha = pa + wlen(tt, pa), hb = pb + wlen(tt, pb), hi = ha < hb ? ha : hb;
+                    if (lo >= hi)
+                        continue;
+                    tt->gnz[k * na + l] = tt->gnz[l * na + k] = 1;
                     double d = 0;
                     if (table)
                         for (int t = 0; t < 4; t++) {
@@ -432,12 +683,11 @@ static int sys_factor(void *ctx, double cm, double cc, double ck)
                             double e = 0;
                             for (int u = 0; u < 4; u++)
                                 if (pl->N[b][u] != 0)
-                                    e += pl->N[b][u] * ainv(tt, pk->idx[a][t], pl->idx[b][u]);
+                                    e += pl->N[b][u] * ainv(tt, pk->pidx[a][t], pl->pidx[b][u]);
                             d += pk->N[a][t] * e;
                         }
                     else
-                        d = dot(tt->Z + TT_G * k * nt + a * wk + (lo - pk->p),
-                                tt->Z + TT_G * l * nt + b * wl + (lo - pl->p), hi - lo);
+                        d = dot(Zk + a * tt->win + (lo - pa), Zl + b * tt->win + (lo - pb), hi - lo);
                     tt->G[(TT_G * k + a) * m + TT_G * l + b] = d;
                     tt->G[(TT_G * l + b) * m + TT_G * k + a] = d;
                 }
@@ -480,9 +730,12 @@ static int sys_solve(void *ctx, double *b)
 {
     ld_tt *tt = ctx;
     size_t nt = tt->nt, nv = tt->nv, na = tt->nact, m = TT_G * na;
-    double *bt = b, *bv = b + nt;
+    double *bt = tt->bp, *bv = b + nt;
+    /* the track part in the solver's order */
+    for (size_t i = 0; i < nt; i++)
+        bt[tt->perm[i]] = b[i];
     /* y' = U^-T b_u, q0 = F^-1 b_q */
-    ld_band_chol_fsolve(tt->chol, 0, nt, bt);
+    sweep_fwd_all(tt, bt);
     lapack_int info = LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'L', (lapack_int)nv, 1, tt->F,
                                           (lapack_int)nv, bv, (lapack_int)nv);
     if (info != 0)
@@ -492,10 +745,11 @@ static int sys_solve(void *ctx, double *b)
         for (size_t k = 0; k < na; k++) {
             size_t i = tt->act[k];
             const tt_pos *ps = &tt->pos[i];
-            size_t w = wlen(tt, ps->p);
             for (size_t a = 0; a < TT_G; a++) {
+                size_t p = ps->pa[a];
                 tt->h[TT_G * k + a] = dot(tt->E + (TT_G * i + a) * nv, bv, nv);
-                tt->r[TT_G * k + a] = dot(tt->Z + TT_G * k * nt + a * w, bt + ps->p, w);
+                tt->r[TT_G * k + a] =
+                    dot(tt->Z + TT_G * k * nt + a * tt->win, bt + p, wlen(tt, p));
             }
         }
         cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)m, (int)m, -1, tt->G, (int)m, tt->h, 1, 1,
@@ -511,9 +765,11 @@ static int sys_solve(void *ctx, double *b)
                     tt->lam, 1);
         for (size_t k = 0; k < na; k++) {
             const tt_pos *ps = &tt->pos[tt->act[k]];
-            size_t w = wlen(tt, ps->p);
-            cblas_dgemv(CblasColMajor, CblasNoTrans, (int)w, TT_G, -1, tt->Z + TT_G * k * nt,
-                        (int)w, tt->lam + TT_G * k, 1, 1, bt + ps->p, 1);
+            for (size_t a = 0; a < TT_G; a++) {
+                size_t p = ps->pa[a];
+                cblas_daxpy((int)wlen(tt, p), -tt->lam[TT_G * k + a],
+                            tt->Z + TT_G * k * nt + a * tt->win, 1, bt + p, 1);
+            }
         }
         /* q = q0 - X g */
         for (size_t k = 0; k < na; k++)
@@ -521,8 +777,10 @@ static int sys_solve(void *ctx, double *b)
                 cblas_daxpy((int)nv, -tt->gv[TT_G * k + a],
                             tt->X + (TT_G * tt->act[k] + a) * nv, 1, bv, 1);
     }
-    /* u = U^-1 (y' - Z lambda) */
-    ld_band_chol_bsolve(tt->chol, 0, nt, bt);
+    /* u = U^-1 (y' - Z lambda), back in the structure's order */
+    sweep_bwd_all(tt, bt);
+    for (size_t i = 0; i < nt; i++)
+        b[i] = bt[tt->perm[i]];
     return LD_OK;
 }
 
