@@ -178,14 +178,22 @@ $(PLOTDIR)/fig15_acc_transmissibility.$(FORMAT): scripts/fig15_acc_transmissibil
 	$(call plot,$<,$@)
 
 # Sweeps on flexible track (issue #16): Case 3 on the ballasted and the slab
-# track with the contact coupling (a moving window, bin/sweep --help), against
-# the rigid-track sweep above.  FLEX_FREQS only: a frequency costs about 1 s
-# (ballasted) to 1.6 s (slab) of CPU per simulated second, and the default
-# 26 take some 300 simulated seconds; the full sweep is `make flexsweep-full`.
+# track with the contact coupling (a moving window, bin/sweep --help), and on
+# the ballasted track stiffened 1e4 times (stiff: the rigid limit of
+# tests/cli_sweep_flex.sh, so the contact mode's own physics is the same and
+# the difference is the track's), against the rigid-track sweep above.
+# FLEX_FREQS only: a frequency costs about 1 s (ballasted) to 1.6 s (slab)
+# of CPU per simulated second, and the default 26 take some 300 simulated
+# seconds; the full sweep is `make flexsweep-full`.
 FLEX_FREQS  := 0.4,1,2,4,8
-FLEX_TYPES  := ballasted slab
+FLEX_TYPES  := ballasted slab stiff
 FLEX_TRACK_ballasted := data/tracks/ballasted-zhai2004.ini
 FLEX_TRACK_slab      := data/tracks/slab-crts1.ini
+FLEX_TRACK_stiff     := data/tracks/ballasted-zhai2004.ini
+FLEX_SETS_stiff := -s structure.rail_Iv=3.217e-1 -s structure.rail_Il=5.24e-2 \
+    -s structure.rail_J=2.47e-2 -s structure.pad_kv=6.5e11 -s structure.pad_kl=1.5e11 \
+    -s structure.pad_kx=2e11 -s structure.pad_kt=1e9 -s structure.ballast_kv=4.953e11 \
+    -s structure.ballast_kl=5e11
 FLEX_TSV    := $(FLEX_TYPES:%=$(FIGDIR)/flexsweep_%.tsv)
 FIGURES     += $(PLOTDIR)/flex_transmissibility.$(FORMAT)
 
@@ -195,9 +203,13 @@ $(FIGDIR)/flexsweep_ballasted.tsv: analyses/case3-straight.ini $(FLEX_TRACK_ball
 $(FIGDIR)/flexsweep_slab.tsv: analyses/case3-straight.ini $(FLEX_TRACK_slab) $(BINDIR)/sweep
 	@mkdir -p $(@D)
 	$(BINDIR)/sweep -p $< -p $(FLEX_TRACK_slab) -s structure.coupling=contact --freqs $(FLEX_FREQS) -o $@
+$(FIGDIR)/flexsweep_stiff.tsv: analyses/case3-straight.ini $(FLEX_TRACK_stiff) $(BINDIR)/sweep
+	@mkdir -p $(@D)
+	$(BINDIR)/sweep -p $< -p $(FLEX_TRACK_stiff) -s structure.coupling=contact $(FLEX_SETS_stiff) \
+	  --freqs $(FLEX_FREQS) -o $@
 $(FIGDIR)/flexsweep_full_%.tsv: analyses/case3-straight.ini $(BINDIR)/sweep
 	@mkdir -p $(@D)
-	$(BINDIR)/sweep -p $< -p $(FLEX_TRACK_$*) -s structure.coupling=contact -o $@
+	$(BINDIR)/sweep -p $< -p $(FLEX_TRACK_$*) -s structure.coupling=contact $(FLEX_SETS_$*) -o $@
 
 $(FIGDIR)/flexsweep_diff.tsv: scripts/flexsweep_diff.sh $(FLEX_TSV) $(FIGDIR)/sweep_case3-straight.tsv
 	sh $< $(FIGDIR) > $@.tmp && mv $@.tmp $@

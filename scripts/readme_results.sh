@@ -5,7 +5,7 @@
 # is typed.  Usage: sh scripts/readme_results.sh DIR [--check] [NAME...]
 # DIR holds the pipeline's files (build/fig): carbody_bands.txt (bands),
 # comfort_summary.tsv (comfort), steady_<case>.tsv (steady), sweep_<case>.tsv
-# (sweep), flexsweep_ballasted.tsv and flexsweep_slab.tsv with
+# (sweep), flexsweep_{ballasted,slab,stiff}.tsv with
 # sweep_case3-straight.tsv (flexsweep), train5_table.md (train5: scripts/train5_table.sh's table),
 # train_yawdamp.tsv (yawdamp), design_optimum.tsv and design_cscan.tsv (design), seeds_comparison.tsv and
 # seeds_explain.tsv (seeds, seednotes: issue #16, through scripts/seeds_readme.sh).
@@ -58,27 +58,28 @@ table_sweep() {
   paste "$tmp/f" "$tmp/case1-r2000" "$tmp/case2-r5000" "$tmp/case3-straight" |
     awk -F'\t' '{ printf "| %s | %.4g | %.4g | %.4g |\n", $1, $2, $3, $4 }'
 }
-# Case 3 on rigid, ballasted and slab track (issue #16): ws1 and front car-body
-# transmissibility at the flexible sweeps' frequencies, and each sweep's
-# simulated time (its table's comment).
+# Case 3 on rigid, ballasted and slab track (issue #16), and on the stiffened
+# ballasted track in the contact mode (its rigid limit): ws1 and front
+# car-body transmissibility at the flexible sweeps' frequencies, and each
+# sweep's window and simulated time (its table's comments).
 table_flexsweep() {
-  echo "| f (Hz) | ws1 rigid | ws1 ballasted | ws1 slab | body1 rigid (s⁻²) | body1 ballasted | body1 slab |"
-  echo "|---|---|---|---|---|---|---|"
+  echo "| f (Hz) | ws1 rigid | ws1 stiffened | ws1 ballasted | ws1 slab | body1 rigid (s⁻²) | body1 stiffened | body1 ballasted | body1 slab |"
+  echo "|---|---|---|---|---|---|---|---|---|"
   col "$dir/flexsweep_ballasted.tsv" freq_hz > "$tmp/f"
-  for t in ballasted slab; do
+  for t in stiff ballasted slab; do
     col "$dir/flexsweep_$t.tsv" ws1_ratio > "$tmp/w_$t"
     col "$dir/flexsweep_$t.tsv" body1_acc_ratio > "$tmp/b_$t"
   done
   # the rigid sweep's rows at the same frequencies
   awk -F'\t' 'NR == FNR { f[$1 + 0] = 1; next } /^#/ { next } !h++ { for (i = 1; i <= NF; i++) k[$i] = i; next }
     ($1 + 0) in f { print $k["ws1_ratio"] "\t" $k["body1_acc_ratio"] }' "$tmp/f" "$dir/sweep_case3-straight.tsv" > "$tmp/r"
-  paste "$tmp/f" "$tmp/r" "$tmp/w_ballasted" "$tmp/w_slab" "$tmp/b_ballasted" "$tmp/b_slab" |
-    awk -F'\t' '{ printf "| %s | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g |\n", $1, $2, $4, $5, $3, $6, $7 }'
+  paste "$tmp/f" "$tmp/r" "$tmp/w_stiff" "$tmp/w_ballasted" "$tmp/w_slab" "$tmp/b_stiff" "$tmp/b_ballasted" "$tmp/b_slab" |
+    awk -F'\t' '{ printf "| %s | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g |\n", $1, $2, $4, $5, $6, $3, $7, $8, $9 }'
   echo
-  for t in ballasted slab; do
+  for t in stiff ballasted slab; do
     awk -v t="$t" '/^# structure.type / { sub(/^# structure.type [a-z]*, coupling contact: /, ""); w = $0 }
       /^# simulated / { sub(/^# /, ""); n = $0 }
-      END { printf "%s: %s; %s.  \n", t, w, n }' "$dir/flexsweep_$t.tsv"
+      END { printf "%s: %s; %s.  \n", t == "stiff" ? "stiffened" : t, w, n }' "$dir/flexsweep_$t.tsv"
   done
 }
 table_train5() { cat "$dir/train5_table.md"; }

@@ -22,7 +22,7 @@ else
 fi
 
 # Case 3's sweeps on flexible track (issue #16): made in build/fig, or found
-# current there (about 2 minutes of CPU when not), and the README's flexsweep
+# current there (about 3 minutes of CPU when not), and the README's flexsweep
 # table compared with them.  Not in a sanitizer build (the same code as
 # tests/cli_sweep_flex.sh runs there, on shorter measurements).
 if [ -n "${SANITIZE:-}" ]; then
@@ -33,8 +33,8 @@ G=build/fig
 # shellcheck disable=SC2086
 if env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL "$MAKE" -j2 -s --no-print-directory FIGDIR="$G" \
      SANITIZE="${SANITIZE:-}" "$G/sweep_case3-straight.tsv" "$G/flexsweep_ballasted.tsv" \
-     "$G/flexsweep_slab.tsv" > "$T/make.log" 2>&1; then
-  ok "figure rules ran Case 3's sweeps on rigid, ballasted and slab track (or found them current in $G)"
+     "$G/flexsweep_slab.tsv" "$G/flexsweep_stiff.tsv" > "$T/make.log" 2>&1; then
+  ok "figure rules ran Case 3's sweeps on rigid, stiffened, ballasted and slab track (or found them current in $G)"
 else
   notok "flexible-track sweeps: $(tail -n 3 "$T/make.log" | tr '\n' ' ')"
 fi
