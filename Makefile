@@ -252,7 +252,8 @@ README_RESULTS := $(FIGDIR)/carbody_bands.txt $(FIGDIR)/comfort_summary.tsv \
                   $(SWEEP_CASES:%=$(FIGDIR)/steady_%.tsv) $(SWEEP_CASES:%=$(FIGDIR)/sweep_%.tsv) \
                   $(FIGDIR)/train5_table.md $(FIGDIR)/train_yawdamp.tsv \
                   $(FIGDIR)/design_optimum.tsv $(FIGDIR)/design_cscan.tsv \
-                  $(FIGDIR)/seeds_comparison.tsv $(FIGDIR)/seeds_explain.tsv $(FLEX_TSV)
+                  $(FIGDIR)/seeds_comparison.tsv $(FIGDIR)/seeds_explain.tsv $(FLEX_TSV) \
+                  $(FIGDIR)/contact_table.md
 readme: $(BINDIR)/sweep $(README_RESULTS)
 	sh scripts/readme_params.sh $(BINDIR)
 	sh scripts/readme_results.sh $(FIGDIR)

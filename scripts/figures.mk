@@ -409,6 +409,8 @@ $(PLOTDIR)/design_sensitivity.$(FORMAT): scripts/design_sensitivity.gp scripts/s
 # the cache (src/lib/core/ld_cache.h); `make clean` removes it with build/.
 # Seed cases of issue #16 (their own file, to keep this one small).
 include scripts/seeds.mk
+# One car in flange contact on the flexible track (structure.coupling = contact).
+include scripts/contact.mk
 
 figures bench: export LATDYN_CACHE_DIR ?= $(abspath build/cache)
 # The longest sequential chains first (the design example's Nelder-Mead path,

@@ -8,7 +8,8 @@
 # (sweep), flexsweep_{ballasted,slab,stiff}.tsv with
 # sweep_case3-straight.tsv (flexsweep), train5_table.md (train5: scripts/train5_table.sh's table),
 # train_yawdamp.tsv (yawdamp), design_optimum.tsv and design_cscan.tsv (design), seeds_comparison.tsv and
-# seeds_explain.tsv (seeds, seednotes: issue #16, through scripts/seeds_readme.sh).
+# seeds_explain.tsv (seeds, seednotes: issue #16, through scripts/seeds_readme.sh),
+# contact_table.md (contact: scripts/contact_table.sh's table, issue #16).
 # The table before and after issue #11's fixes (fixes) is scripts/fix_table.sh's
 # from data/results/fixes_*.tsv (scripts/fix_numbers.sh's rows).  The seed cases'
 # timing (benchseeds) is data/results/bench_seeds.tsv, scripts/bench_seeds.sh's
@@ -18,7 +19,7 @@ set -eu
 dir=$1; shift
 check=0
 [ "${1:-}" = --check ] && { check=1; shift; }
-names=${*:-bands comfort steady sweep flexsweep train5 yawdamp design seeds seednotes fixes benchseeds}
+names=${*:-bands comfort steady sweep flexsweep train5 yawdamp design seeds seednotes contact fixes benchseeds}
 cases="case1-r2000 case2-r5000 case3-straight"
 label() { case $1 in case1-r2000) echo "1: R 2000 m" ;; case2-r5000) echo "2: R 5000 m" ;; *) echo "3: straight" ;; esac; }
 # col FILE NAME: the column NAME of a TSV table (comments skipped)
@@ -110,6 +111,7 @@ table_design() {
 }
 table_seeds() { sh scripts/seeds_readme.sh table "$dir"; }
 table_seednotes() { sh scripts/seeds_readme.sh notes "$dir"; }
+table_contact() { cat "$dir/contact_table.md"; }
 table_fixes() { sh scripts/fix_table.sh; }
 # the seed cases' CPU time before and after the last solver change (bench_seeds.tsv)
 table_benchseeds() {

@@ -34,6 +34,6 @@ run $D -p $B $short --summary
   notok "--summary ($rc, $(grep -v '^#' $T/out | tail -1))"
 
 expect_rejected "rigid track: --summary rejected" "summary" $D --summary
-expect_rejected "curved track rejected" "straight" $D -p $B $short -s track.radius=2000
-expect_rejected "contact coupling not yet" "contact" $D -p $B $short -s structure.coupling=contact
+expect_rejected "curved track rejected by the seed coupling, pointing to the contact coupling" \
+  "no creep or flange forces.*structure.coupling = contact" $D -p $B $short -s track.radius=2000
 expect_rejected "probe beyond the structure" "probe_x" $D -p $B $short -s structure.probe_x=40

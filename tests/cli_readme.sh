@@ -7,7 +7,7 @@
 . tests/cli_lib.sh
 MAKE=${MAKE:-make}
 F=$T/fig
-want="$F/train_yawdamp.tsv $F/carbody_bands.txt $F/comfort_summary.tsv $F/steady_case1-r2000.tsv $F/steady_case2-r5000.tsv $F/steady_case3-straight.tsv"
+want="$F/contact_table.md $F/train_yawdamp.tsv $F/carbody_bands.txt $F/comfort_summary.tsv $F/steady_case1-r2000.tsv $F/steady_case2-r5000.tsv $F/steady_case3-straight.tsv"
 # shellcheck disable=SC2086
 if env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL "$MAKE" -s --no-print-directory FIGDIR="$F" \
      SANITIZE="${SANITIZE:-}" $want > "$T/make.log" 2>&1; then
@@ -15,8 +15,8 @@ if env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL "$MAKE" -s --no-print-directory FIGDI
 else
   notok "figure rules for the README tables: $(tail -n 3 "$T/make.log")"
 fi
-if sh scripts/readme_results.sh "$F" --check bands comfort steady fixes yawdamp benchseeds > "$T/drift" 2>&1; then
-  ok "README band powers, comfort, steady-curving, before/after, train yaw-damper and seed timing tables match the pipeline's outputs"
+if sh scripts/readme_results.sh "$F" --check bands comfort steady fixes yawdamp benchseeds contact > "$T/drift" 2>&1; then
+  ok "README band powers, comfort, steady-curving, before/after, train yaw-damper, seed timing and flexible-track flange-contact tables match the pipeline's outputs"
 else
   notok "README result tables drifted: $(head -c 600 "$T/drift" | tr '\n' ' ')"
 fi

@@ -4,6 +4,7 @@
 #include "cli.h"
 #include "cli_carrow.h"
 #include "cli_tt.h"
+#include "cli_ttc.h"
 #include "ld_error.h"
 #include "ld_ss.h"
 #include "ld_structure.h"
@@ -111,7 +112,20 @@ static const cli_prog info = {
         "lat_wr_force_kN, vert_wr_force_kN, derail_factor (|Y|/Q), load_reduction (dQ/Q)\n"
         "over the wheels on the structure farther than structure.end_zone from its\n"
         "ends, lat_body_acc, vert_body_acc (m/s^2),\n"
-        "sperling_lat, sperling_vert (Wz of the floor records) over all cars.\n",
+        "sperling_lat, sperling_vert (Wz of the floor records) over all cars.\n"
+        "structure.coupling = contact: one car with its own nonlinear wheel-rail contact on\n"
+        "the flexible rails (ld_tt_contact.h: the vehicle with wheelset bounce and roll,\n"
+        "Hertz normal contact and creep against the moving rail heads, co-simulated with\n"
+        "the track at the exchange step integrator.track_dt), on straight track or curves\n"
+        "(track.*: the car follows the curve, the structure lies along the path, x = s).\n"
+        "The lateral irregularity acts as on rigid track, virreg.* on the rail heads.  The\n"
+        "leading axle starts at x = structure.start (default -3 m, before the structure)\n"
+        "with the track statically deflected; at rest and centred on straight track, in\n"
+        "the rigid-track steady curving where the track there is curved or canted.  Wheels\n"
+        "beyond the structure's ends run on rigid ground; run.duration 0 runs until the\n"
+        "last axle has left the structure.  One car only for now.  Columns: the rigid-track\n"
+        "columns above, then body1_az, body2_az and the probe columns; --summary the same\n"
+        "maxima table; --stats CPU time, exchange steps, vehicle RHS evaluations.\n",
     .options = "  --steady              steady curving instead of a time history\n"
                "  --describe            list the states\n"
                "  --hunting             hunting eigenvalue and linear critical speed\n"
@@ -517,6 +531,14 @@ int main(int argc, char **argv)
         status = cli_fail(&c, LD_EINPUT);
         goto cleanup;
     }
+    int contact = coupled && ld_params_choice(c.params, "structure.coupling") == 1;
+    if (contact && !m) {
+        status = cli_fail(&c, ld_params_error(c.params, "train.cars",
+                                              "structure.coupling = contact runs one car so far "
+                                              "(train.cars has %zu)",
+                                              ld_train_ncars(t)));
+        goto cleanup;
+    }
     /* The output file (its temporary) is opened first.  A regular file is
      * a temporary renamed only when complete, written directly (through a
      * large buffer); for standard output, a pipe or a device the table is
@@ -536,7 +558,10 @@ int main(int argc, char **argv)
         goto cleanup;
     }
     int rc = LD_OK;
-    if (coupled) {
+    if (contact) {
+        ld_tsv_header(mem, info.name, p1);
+        rc = cli_ttc_simulate(mem, p1, m, o.summary, o.stats);
+    } else if (coupled) {
         ld_tsv_header(mem, info.name, c.params);
         rc = cli_tt_simulate(mem, c.params, o.summary, o.stats);
     } else if (o.mode == OPT_DESCRIBE) {

@@ -80,14 +80,16 @@ ld_tt *ld_tt_from_params(const ld_params *p)
     }
     if (ld_params_num(p, "track.radius") != 0 || ld_params_num(p, "track.cant") != 0) {
         rc = ld_params_error(p, "track.radius",
-                             "the coupled train-track solver runs on straight track (track.radius "
-                             "= 0, track.cant = 0)");
+                             "structure.coupling = seed runs on straight track only (track.radius "
+                             "= 0, track.cant = 0): its set-in-right-position coupling has no creep "
+                             "or flange forces to steer a train round a curve; use "
+                             "structure.coupling = contact");
         goto fail;
     }
     tt->coupling = ld_params_choice(p, "structure.coupling");
     if (tt->coupling != 0) {
         rc = ld_params_error(p, "structure.coupling",
-                             "structure.coupling = contact is not available yet (flexcontact)");
+                             "structure.coupling = contact runs through ld_ttc (ld_tt_contact.h), not ld_tt");
         goto fail;
     }
     if (!(tt->train = ld_train_alloc(p, NULL)) || !(tt->s = ld_structure_from_params(p))) {
@@ -138,23 +140,8 @@ ld_tt *ld_tt_from_params(const ld_params *p)
         (rc = end_flexibility(tt, tt->L, &tt->fX, &tt->uX)))
         goto fail;
     /* the probe: the support node nearest structure.probe_x (-1: the middle) */
-    double px = ld_params_num(p, "structure.probe_x");
-    if (px < 0)
-        px = tt->L / 2;
-    if (px > tt->L) {
-        rc = ld_params_error(p, "structure.probe_x", "%g m is beyond the structure (length %g m)",
-                             px, tt->L);
+    if ((rc = ld_tt_probe_at(p, tt->s, &tt->probe_node, &tt->probe_x)))
         goto fail;
-    }
-    size_t best = 0;
-    double bd = INFINITY;
-    for (size_t k = 0; k < ld_structure_nnodes(tt->s); k++)
-        if (ld_structure_is_support(tt->s, k) && fabs(ld_structure_node_x(tt->s, k) - px) < bd) {
-            bd = fabs(ld_structure_node_x(tt->s, k) - px);
-            best = k;
-        }
-    tt->probe_node = best;
-    tt->probe_x = ld_structure_node_x(tt->s, best);
     if (ld_hunt_active(tt->hunt)) {
         /* the bogie centres behind the first, for the wave's delay */
         size_t nb = 2 * nc;
@@ -579,21 +566,7 @@ static void fill_sample(ld_tt *tt, double t, const double *u, const double *v, c
             tt->connf[3 * j + (size_t)d] = cd[d] * (df[d] - dr[d]) + cd[3 + d] * (wf[d] - wr[d]);
     }
     /* the probe */
-    size_t nd = tt->probe_node;
-    double px = tt->probe_x;
-    for (int r = 0; r < 2; r++) {
-        int rail = r ? LD_RAIL_LEFT : LD_RAIL_RIGHT;
-        tt->probe[0 + r] = ld_structure_rail(tt->s, u, px, rail, LD_DIR_LATERAL, 0);
-        tt->probe[2 + r] = ld_structure_rail(tt->s, u, px, rail, LD_DIR_VERTICAL, 0);
-        tt->probe[4 + r] = ld_structure_rail(tt->s, a, px, rail, LD_DIR_LATERAL, 0);
-        tt->probe[6 + r] = ld_structure_rail(tt->s, a, px, rail, LD_DIR_VERTICAL, 0);
-        tt->probe[8 + r] = ld_structure_support_disp(tt->s, u, nd, rail, LD_DIR_LATERAL);
-        tt->probe[10 + r] = ld_structure_support_disp(tt->s, u, nd, rail, LD_DIR_VERTICAL);
-        tt->probe[12 + r] = ld_structure_support_disp(tt->s, a, nd, rail, LD_DIR_LATERAL);
-        tt->probe[14 + r] = ld_structure_support_disp(tt->s, a, nd, rail, LD_DIR_VERTICAL);
-        tt->probe[16 + r] = ld_structure_pad_force(tt->s, u, nd, rail, LD_DIR_LATERAL);
-        tt->probe[18 + r] = ld_structure_pad_force(tt->s, u, nd, rail, LD_DIR_VERTICAL);
-    }
+    ld_tt_probe_eval(tt->s, tt->probe_node, tt->probe_x, u, a, tt->probe);
     smp->t = t;
     smp->ncars = nc;
     smp->car = tt->smp;

@@ -104,6 +104,13 @@ void ld_tt_prescribe_bogies(ld_tt *tt, ld_tt_bogie_fn fn, void *ctx);
 enum { LD_TT_NPROBE = 20 };
 /* Names of the probe columns, LD_TT_NPROBE of them (ld_tt_sample.probe). */
 const char *const *ld_tt_probe_names(void);
+/* The probe of structure.probe_x on s: the support node nearest it (-1: the
+ * middle) and its x; LD_EINPUT naming the key beyond the structure. */
+int ld_tt_probe_at(const ld_params *p, const ld_structure *s, size_t *node, double *x);
+/* The LD_TT_NPROBE values of the track's displacements u and accelerations a
+ * at that probe (ld_tt_probe.c). */
+void ld_tt_probe_eval(const ld_structure *s, size_t node, double x, const double *u,
+                      const double *a, double *probe);
 
 typedef struct {
     double t;

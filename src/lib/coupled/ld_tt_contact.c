@@ -6,6 +6,7 @@
 #include "ld_structure_twist.h"
 #include "ld_tt_window.h"
 #include "ld_train_impl.h"
+#include "ld_virreg.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -47,6 +48,8 @@ struct ld_ttc {
      * end_static()) at the last two exchanges */
     double dyn[2];
     ld_ttw *win; /* moving window (ld_tt_window.h), NULL: a structure from s = 0 */
+    ld_virreg *vir; /* the rail heads' vertical irregularity (virreg.*), */
+    int irr;        /* left out of the rails' static reference and the ground */
     /* a train: its connections (tconn_eval) from the cars' states in the
      * train's layout (nv a car), the forces on the rear bodies */
     const ld_train *train;
@@ -170,9 +173,7 @@ static int rail_at(void *user, int axle, int side, double s, double t, double r[
     double x;
     if (track_x(c, s, &x)) {
         rail_point(c, rail_of(side), x, t, r, NULL);
-        return LD_OK;
-    }
-    if (x < 0) {
+    } else if (x < 0) {
         ground_at(car->gnd[0][axle][side], x, r);
         double dyn = c->dyn[0] + (t - c->tn) * (c->dyn[0] - c->dyn[1]) / c->H;
         r[1] += exp(x / GROUND_LAMBDA) * (dyn - car->dyn0[axle]);
@@ -183,6 +184,11 @@ static int rail_at(void *user, int axle, int side, double s, double t, double r[
         double V = ld_vehicle_speed(car->m);
         end_now(c, rail_of(side), t - (x - c->L) / V, V, g);
         ground_at(g, x - c->L, r);
+    }
+    if (c->irr) { /* fixed in space: no rate at the material point */
+        double z;
+        ld_virreg_eval(c->vir, s, rail_of(side), &z, NULL);
+        r[1] += z;
     }
     return LD_OK;
 }
@@ -357,6 +363,8 @@ static ld_ttc *ttc_alloc(const ld_params *p, const ld_vehicle *m, const ld_train
         car->x0 = c->nx;
         c->nx += ld_vflex_nstate(car->f);
     }
+    if (!(c->vir = ld_virreg_from_params(p, c->L + 1000)))
+        goto fail;
     c->x = calloc(c->nx, sizeof *c->x);
     c->zero = calloc(n, sizeof *c->zero);
     c->ust = calloc(n, sizeof *c->ust);
@@ -409,6 +417,7 @@ void ld_ttc_free(ld_ttc *c)
         ld_vflex_free(c->car[q].f);
     ld_so_free(c->so);
     ld_ttw_free(c->win);
+    ld_virreg_free(c->vir);
     if (c->train)
         tctx_free(&c->tc);
     free(c->xt);
@@ -581,6 +590,7 @@ int ld_ttc_init(ld_ttc *c, double s0, const double *x0, int loaded)
     int rc;
     c->s0 = s0;
     c->t = c->tn = 0;
+    c->irr = 0;
     if (c->win)
         ld_ttw_place(c->win, centre(c, 0));
     if (c->train)
@@ -628,6 +638,7 @@ int ld_ttc_init(ld_ttc *c, double s0, const double *x0, int loaded)
         u0 = c->ust;
     }
     /* the start: x0 seated on the rails it will see */
+    c->irr = 1;
     c->dyn[0] = c->dyn[1] = end0_now(c) - end_static(c, c->s0);
     if ((rc = seat_all(c, x0)) || (rc = ld_so_init(c->so, 0, u0, NULL)))
         return rc;

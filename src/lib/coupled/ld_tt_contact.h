@@ -51,8 +51,9 @@
 typedef struct ld_ttc ld_ttc;
 
 /* Vehicle m on structure s (both outlive the handle); keys read: the
- * integrator.* of the track, contact.*, structure.rail_head_height.  NULL
- * after ld_error(). */
+ * integrator.* of the track, contact.*, structure.rail_head_height, virreg.*
+ * (the rail heads' vertical irregularity, added to the rails the wheels see,
+ * not to their static reference).  NULL after ld_error(). */
 ld_ttc *ld_ttc_alloc(const ld_params *p, const ld_vehicle *m, ld_structure *s);
 /* The train t on s (both outlive the handle): car k is ld_train_car(t, k)
  * with the contact keys of ld_train_car_params(t, k); p gives the track's

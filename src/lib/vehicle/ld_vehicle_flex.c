@@ -123,7 +123,9 @@ ld_vflex *ld_vflex_alloc(const ld_vehicle *m, const ld_params *p, ld_vflex_rail_
     f->m = m;
     f->rail = rail;
     f->user = user;
-    f->Jr = m->Jw;
+    f->Jr = ld_params_num(p, "wheelset.roll_inertia");
+    if (f->Jr < 0)
+        f->Jr = m->Jw;
     f->n = VN + VFLEX_N;
     f->c = (vctx){.m = m, .V = m->V, .s0 = 0, .flex = f};
     if (!(f->wrc = ld_wrc_alloc(p, m->wr)))

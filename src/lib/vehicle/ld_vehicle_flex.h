@@ -14,10 +14,10 @@
  * Model: ld_wrc.h (the contact of one wheelset on moving rails, with a
  * second Hertz point where the table has a two-point contact); the
  * wheelset's bounce and roll equations take the contact forces and the
- * primary suspension; roll inertia = wheelset.yaw_inertia (assumed: a
- * wheelset's roll and yaw inertias are equal but for the axle's small
- * polar share); no spin creepage, as the vehicle; the rail head's own
- * velocity is left out of the lateral creepage (ld_wrc.c says why).
+ * primary suspension; roll inertia wheelset.roll_inertia (default
+ * wheelset.yaw_inertia, assumed: a wheelset's roll and yaw inertias are
+ * equal but for the axle's small polar share); no spin creepage, as the
+ * vehicle; the rail head's own velocity is left out of the lateral creepage (ld_wrc.c says why).
  * V_ref, Z_ref are the rails' static displacements under each wheel
  * (ld_vflex_set_reference), as the vehicle's table describes loaded rails.
  * The vehicle's own massless rail springs are off in this mode (their
@@ -85,7 +85,7 @@ int ld_vflex_eval(ld_vflex *f, double t, const double *x, ld_vehicle_sample *smp
  * at every evaluation (both must outlive their use); ext NULL: none (the
  * default). */
 void ld_vflex_set_body_wrench(ld_vflex *f, const double *ext, const double *rate, double t0);
-/* The wheelsets' roll inertia (kg m^2; default wheelset.yaw_inertia); the
+/* The wheelsets' roll inertia (kg m^2; default wheelset.roll_inertia); the
  * rigid-limit check sets it small, as the rigid-track model has none. */
 void ld_vflex_set_roll_inertia(ld_vflex *f, double J);
 /* Right-hand-side evaluations so far. */

@@ -29,6 +29,11 @@ const ld_param_def ld_params_vehicle[] = {
      "half, that of bogie 2 on the rear one).  The default puts the free twist mode, "
      "sqrt(4 k / body.roll_inertia), at 12 Hz for the default vehicle, in the range of the first "
      "torsion modes of high-speed car bodies (see README); 1e12 behaves as a rigid body"},
+    {"wheelset.roll_inertia", LD_PARAM_NUM, "kg m^2", "-1", -1, 1e5, 0, NULL,
+     "wheelset roll moment of inertia, only where the wheelset's bounce and roll are states "
+     "(structure.coupling = contact, ld_vehicle_flex.h; on rigid track roll follows the contact "
+     "table); -1: wheelset.yaw_inertia (assumed: roll and yaw inertias are equal but for the "
+     "axle's small polar share)"},
     {"wheelset.spin_inertia", LD_PARAM_NUM, "kg m^2", "100", 0, 1e5, 0, NULL,
      "wheelset polar moment of inertia about the axle, for the gyroscopic moments of the "
      "spinning wheelset (roll from yaw rate, yaw from roll rate; 0 removes them); estimate for an 860 mm "
