@@ -120,9 +120,7 @@ fi
 
 # ---- --summary and --stats ----------------------------------------------------------------
 run $D $short --summary --stats
-if [ $rc -eq 0 ] && [ "$(grep -v '^#' $T/out | head -1 | cut -f1,5,10,12)" = "$(printf 'lat_rail_disp_mm\tlat_wr_force_kN\tvert_body_acc\tsperling_vert')" ] &&
-   grep -v '^#' $T/out | awk -F'\t' 'NR == 2 { for (i = 1; i <= 12; i++) if ($i != $i + 0 || $i < 0) bad++; exit bad || !($5 > 2 && $6 > 40 && $6 < 80) }' &&
-   grep -q '^simulate: contact coupling, 1 car, 0.300 s simulated in .* CPU.*exchange steps.*RHS evaluations' $T/err; then
+if flex_summary_ok '$5 > 2 && $6 > 40 && $6 < 80' '^simulate: contact coupling, 1 car, 0.300 s simulated in .* CPU.*exchange steps.*RHS evaluations'; then
   ok "--summary: the seeds' Table-1 columns, finite; --stats: CPU, steps, RHS evaluations"
 else
   notok "--summary / --stats ($rc, $(grep -v '^#' $T/out | tail -1), $(head -c 300 $T/err))"
@@ -132,7 +130,6 @@ fi
 expect_rejected "a start beyond the structure with run.duration 0 (nothing to run)" "structure.start" \
   $D $short -s run.duration=0 -s structure.start=60
 expect_rejected "a probe beyond the structure" "structure.probe_x" $D $short -s structure.probe_x=40
-expect_rejected "a train: one car so far" "train.cars" $D $short -s "train.cars=data/vehicles/coach-25.ini x2"
 rm -f $T/out.tsv
 $D $short -s run.duration=0.4 -s structure.length=48 -s irregularity.type=sine -s irregularity.amplitude_pp=0.08 \
   -s irregularity.frequency_hz=3 -s irregularity.start=2 -o $T/out.tsv > /dev/null 2> $T/err; rc=$?

@@ -30,3 +30,13 @@ expect_rejected() {
      grep -q -- "$pat" "$T/err" && ! ls "$T" | grep -q 'out\.tsv\.tmp'; then ok "$name"
   else notok "$name (status $rc, stderr: $(head -c 300 "$T/err"))"; fi
 }
+
+# flex_summary_ok COND STATS_RE: the last `run ... --summary --stats` of simulate on a flexible
+# track wrote the seeds' Table-1 columns with 12 finite, non-negative values that meet the awk
+# condition COND (on $1 .. $12), and a --stats line on stderr matching STATS_RE.
+flex_summary_ok() {
+  [ $rc -eq 0 ] &&
+    [ "$(grep -v '^#' $T/out | head -1 | cut -f1,5,10,12)" = "$(printf 'lat_rail_disp_mm\tlat_wr_force_kN\tvert_body_acc\tsperling_vert')" ] &&
+    grep -v '^#' $T/out | awk -F'\t' "NR == 2 { for (i = 1; i <= 12; i++) if (\$i != \$i + 0 || \$i < 0) bad++; exit bad || !($1) }" &&
+    grep -q "$2" $T/err
+}

@@ -1,8 +1,13 @@
 /* One car's history columns (cli_carrow.h). */
 #include "cli_carrow.h"
 
+#include "ld_error.h"
+#include "ld_tsv.h"
+
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 /* The per-wheel quantities: the first four are the original interface (in
  * the head), the others (issue #11) follow H1..H4 and the bodies. */
@@ -106,4 +111,39 @@ void cli_car_report_flags(const ld_vehicle_sample *s, const char *car, unsigned 
                             s->H[k], s->delta[k][w] * 180 / M_PI);
             was[k][w] = s->flags[k][w];
         }
+}
+
+int cli_train_columns(FILE *f, size_t ncars, int full, const cli_colname *extra, size_t nextra,
+                      size_t *ncol)
+{
+    size_t per = full ? CLI_CAR_NCOL : CLI_CAR_HEAD, n = 1 + ncars * per + 3 * (ncars - 1) + nextra;
+    cli_colname *names = calloc(n, sizeof *names);
+    const char **cols = calloc(n, sizeof *cols);
+    if (!names || !cols) {
+        free(names);
+        free(cols);
+        return ld_error(LD_ENOMEM, "out of memory");
+    }
+    size_t c = 0;
+    snprintf(names[c++], sizeof *names, "t");
+    for (size_t k = 0; k < ncars; k++, c += per) {
+        char pre[24];
+        snprintf(pre, sizeof pre, k ? "car%zu_" : "", k + 1);
+        if (full)
+            cli_car_names(pre, names + c);
+        else
+            cli_car_head_names(pre, names + c);
+    }
+    for (size_t j = 0; j + 1 < ncars; j++)
+        for (int i = 0; i < 3; i++)
+            snprintf(names[c++], sizeof *names, "conn%zu_F%c", j + 1, "xyz"[i]);
+    if (nextra)
+        memcpy(names + c, extra, nextra * sizeof *names);
+    for (size_t i = 0; i < n; i++)
+        cols[i] = names[i];
+    ld_tsv_columns(f, cols, n);
+    free(names);
+    free(cols);
+    *ncol = n;
+    return LD_OK;
 }

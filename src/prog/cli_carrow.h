@@ -5,6 +5,7 @@
 #define CLI_CARROW_H
 #include "ld_vehicle.h"
 #include <stddef.h>
+#include <stdio.h>
 
 enum {
     /* s, curvature, cant, w1, ws1_y..ws4_y, bogie1_ay, bogie2_ay, body1_ay, body2_ay, then per
@@ -24,6 +25,13 @@ void cli_car_head_row(const ld_vehicle_sample *s, double *row);
 /* All CLI_CAR_NCOL columns (the head first). */
 void cli_car_names(const char *pre, cli_colname *names);
 void cli_car_row(const ld_vehicle_sample *s, double *row);
+
+/* The header line of a train's table (one car: ncars 1): "t", every car's
+ * columns (all CLI_CAR_NCOL if full, else the head; car<k>_ from car 2), the
+ * connections conn<j>_Fx, _Fy, _Fz, then the nextra names of extra (may be
+ * NULL).  *ncol receives the count.  LD_ENOMEM or 0. */
+int cli_train_columns(FILE *f, size_t ncars, int full, const cli_colname *extra, size_t nextra,
+                      size_t *ncol);
 
 /* One stderr line when a safety flag of a wheel comes on (ld_vehicle.h):
  * results, not failures; the run goes on.  car: "" or "car <k>, "; was:

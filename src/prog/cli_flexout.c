@@ -33,6 +33,20 @@ void cli_flex_az_names(size_t car, cli_colname *names)
         snprintf(names[j], sizeof *names, "%sbody%d_az", pre, j + 1);
 }
 
+int cli_flex_columns(FILE *f, size_t ncars, int full, size_t *ncol)
+{
+    size_t n = 2 * ncars + LD_TT_NPROBE;
+    cli_colname *tail = calloc(n, sizeof *tail);
+    if (!tail)
+        return ld_error(LD_ENOMEM, "out of memory");
+    for (size_t k = 0; k < ncars; k++)
+        cli_flex_az_names(k, tail + 2 * k);
+    cli_flex_probe_names(tail + 2 * ncars);
+    int rc = cli_train_columns(f, ncars, full, (const cli_colname *)tail, n, ncol);
+    free(tail);
+    return rc;
+}
+
 double cli_flex_sample_dt(double rate_hz, double dt)
 {
     if (rate_hz <= 0 || rate_hz * dt >= 1)

@@ -16,6 +16,10 @@ void cli_flex_probe_names(cli_colname *names);
 void cli_flex_az_names(size_t car, cli_colname *names);
 /* The prefix of car k's columns: "" for car 1, "car<k+1>_" for the others. */
 void cli_flex_car_prefix(size_t car, char *pre, size_t n);
+/* What a flexible-track history writes after the cars and connections:
+ * every car's body<j>_az, then the probe columns; returns the header line's
+ * column count (as cli_train_columns).  LD_ENOMEM or 0. */
+int cli_flex_columns(FILE *f, size_t ncars, int full, size_t *ncol);
 
 /* The output sample interval of a run with steps dt at rate_hz (the runs
  * sample every round(1 / (rate_hz dt)) steps, every step at or above 1 /

@@ -24,34 +24,7 @@ typedef struct {
 
 static int columns(run *r)
 {
-    size_t nc = r->ncars, n = 1 + nc * CLI_CAR_HEAD + 3 * (nc - 1) + 2 * nc + LD_TT_NPROBE;
-    cli_colname *names = calloc(n, sizeof *names);
-    const char **cols = calloc(n, sizeof *cols);
-    if (!names || !cols) {
-        free(names);
-        free(cols);
-        return ld_error(LD_ENOMEM, "out of memory");
-    }
-    size_t c = 0;
-    snprintf(names[c++], sizeof *names, "t");
-    char pre[24];
-    for (size_t k = 0; k < nc; k++, c += CLI_CAR_HEAD) {
-        cli_flex_car_prefix(k, pre, sizeof pre);
-        cli_car_head_names(pre, names + c);
-    }
-    for (size_t j = 0; j + 1 < nc; j++)
-        for (int i = 0; i < 3; i++)
-            snprintf(names[c++], sizeof *names, "conn%zu_F%c", j + 1, "xyz"[i]);
-    for (size_t k = 0; k < nc; k++, c += 2)
-        cli_flex_az_names(k, names + c);
-    cli_flex_probe_names(names + c);
-    for (size_t i = 0; i < n; i++)
-        cols[i] = names[i];
-    ld_tsv_columns(r->f, cols, n);
-    free(names);
-    free(cols);
-    r->ncol = n;
-    return LD_OK;
+    return cli_flex_columns(r->f, r->ncars, 0, &r->ncol);
 }
 
 static int on_sample(const ld_tt_sample *s, void *user)

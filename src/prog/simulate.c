@@ -113,19 +113,22 @@ static const cli_prog info = {
         "over the wheels on the structure farther than structure.end_zone from its\n"
         "ends, lat_body_acc, vert_body_acc (m/s^2),\n"
         "sperling_lat, sperling_vert (Wz of the floor records) over all cars.\n"
-        "structure.coupling = contact: one car with its own nonlinear wheel-rail contact on\n"
-        "the flexible rails (ld_tt_contact.h: the vehicle with wheelset bounce and roll,\n"
-        "Hertz normal contact and creep against the moving rail heads, co-simulated with\n"
-        "the track at the exchange step integrator.track_dt), on straight track or curves\n"
-        "(track.*: the car follows the curve, the structure lies along the path, x = s).\n"
-        "The lateral irregularity acts as on rigid track, virreg.* on the rail heads.  The\n"
+        "structure.coupling = contact: one car or a train with its own nonlinear wheel-rail\n"
+        "contact on the flexible rails (ld_tt_contact.h: the vehicle with wheelset bounce\n"
+        "and roll, Hertz normal contact and creep against the moving rail heads,\n"
+        "co-simulated with the track at the exchange step integrator.track_dt), on\n"
+        "straight track or curves (track.*: the car follows the curve, the structure lies\n"
+        "along the path, x = s).  The lateral irregularity acts as on rigid track,\n"
+        "virreg.* on the rail heads.  The\n"
         "leading axle starts at x = structure.start (default -3 m, before the structure)\n"
         "with the track statically deflected; at rest and centred on straight track, in\n"
         "the rigid-track steady curving where the track there is curved or canted.  Wheels\n"
         "beyond the structure's ends run on rigid ground; run.duration 0 runs until the\n"
-        "last axle has left the structure.  One car only for now.  Columns: the rigid-track\n"
-        "columns above, then body1_az, body2_az and the probe columns; --summary the same\n"
-        "maxima table; --stats CPU time, exchange steps, vehicle RHS evaluations.\n",
+        "last axle has left the structure.  Columns: the rigid-track columns above (a\n"
+        "train: the train table's, every car's and conn<j>_Fx, _Fy, _Fz, the connections\n"
+        "exchanged at the exchange step), then body1_az, body2_az (car<k>_ from car 2) and\n"
+        "the probe columns; --summary the same maxima table over every car; --stats CPU\n"
+        "time, exchange steps, vehicle RHS evaluations.\n",
     .options = "  --steady              steady curving instead of a time history\n"
                "  --describe            list the states\n"
                "  --hunting             hunting eigenvalue and linear critical speed\n"
@@ -359,37 +362,6 @@ static int on_train_sample(const ld_train_sample *s, void *user)
     return 0;
 }
 
-/* The single car's columns once per car (car<k>_ from car 2), then the
- * connections; n receives their count. */
-static int train_columns(FILE *f, size_t ncars, size_t *ncol)
-{
-    size_t n = 1 + ncars * NCAR + 3 * (ncars - 1);
-    cli_colname *names = calloc(n, sizeof *names);
-    const char **cols = calloc(n, sizeof *cols);
-    if (!names || !cols) {
-        free(names);
-        free(cols);
-        return ld_error(LD_ENOMEM, "out of memory");
-    }
-    size_t c = 0;
-    snprintf(names[c++], sizeof *names, "t");
-    for (size_t k = 0; k < ncars; k++, c += NCAR) {
-        char pre[24] = "";
-        if (k)
-            snprintf(pre, sizeof pre, "car%zu_", k + 1);
-        cli_car_names(pre, names + c);
-    }
-    for (size_t j = 0; j + 1 < ncars; j++)
-        for (int i = 0; i < 3; i++)
-            snprintf(names[c++], sizeof *names, "conn%zu_F%c", j + 1, "xyz"[i]);
-    for (size_t i = 0; i < n; i++)
-        cols[i] = names[i];
-    ld_tsv_columns(f, cols, n);
-    free(names);
-    free(cols);
-    *ncol = n;
-    return LD_OK;
-}
 
 static int train_history(FILE *f, const ld_train *t, const ld_params *p, int stats, int quiet)
 {
@@ -408,7 +380,7 @@ static int train_history(FILE *f, const ld_train *t, const ld_params *p, int sta
     }
     history h = {f, o.t_end, wall(), 0, !quiet && isatty(2), calloc(nc, sizeof *h.was), NULL};
     h.last = h.wall0;
-    int rc = h.was ? train_columns(f, nc, &ncol) : ld_error(LD_ENOMEM, "out of memory");
+    int rc = h.was ? cli_train_columns(f, nc, 1, NULL, 0, &ncol) : ld_error(LD_ENOMEM, "out of memory");
     if (!rc && !(h.row = malloc(ncol * sizeof *h.row)))
         rc = ld_error(LD_ENOMEM, "out of memory");
     ld_vehicle_stats st = {0, 0, 0, 0, 0, 0};
@@ -532,13 +504,6 @@ int main(int argc, char **argv)
         goto cleanup;
     }
     int contact = coupled && ld_params_choice(c.params, "structure.coupling") == 1;
-    if (contact && !m) {
-        status = cli_fail(&c, ld_params_error(c.params, "train.cars",
-                                              "structure.coupling = contact runs one car so far "
-                                              "(train.cars has %zu)",
-                                              ld_train_ncars(t)));
-        goto cleanup;
-    }
     /* The output file (its temporary) is opened first.  A regular file is
      * a temporary renamed only when complete, written directly (through a
      * large buffer); for standard output, a pipe or a device the table is
@@ -560,7 +525,8 @@ int main(int argc, char **argv)
     int rc = LD_OK;
     if (contact) {
         ld_tsv_header(mem, info.name, p1);
-        rc = cli_ttc_simulate(mem, p1, m, o.summary, o.stats);
+        rc = m ? cli_ttc_simulate(mem, p1, m, NULL, o.summary, o.stats)
+               : cli_ttc_simulate(mem, c.params, NULL, t, o.summary, o.stats);
     } else if (coupled) {
         ld_tsv_header(mem, info.name, c.params);
         rc = cli_tt_simulate(mem, c.params, o.summary, o.stats);

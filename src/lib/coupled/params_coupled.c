@@ -7,7 +7,7 @@ const ld_param_def ld_params_coupled[] = {
      "wheel-rail coupling of a train on a flexible structure: seed (\"set in right position\", "
      "seeds 000/002: wheel vertical = rail + irregularity, wheelset lateral = mean rail lateral "
      "+ irregularity; straight track only) or contact (the toolkit's nonlinear wheel-rail "
-     "contact on the flexible rail, co-simulation ld_ttc: one car, straight track or curves, "
+     "contact on the flexible rail, co-simulation ld_ttc: one car or a train, straight track or curves, "
      "starting at structure.start)"},
     {"structure.probe_x", LD_PARAM_NUM, "m", "-1", -1, 5000, 0, NULL,
      "probe position along the structure for simulate's probe_* columns, snapped to the "
