@@ -190,10 +190,7 @@ FLEX_TYPES  := ballasted slab stiff
 FLEX_TRACK_ballasted := data/tracks/ballasted-zhai2004.ini
 FLEX_TRACK_slab      := data/tracks/slab-crts1.ini
 FLEX_TRACK_stiff     := data/tracks/ballasted-zhai2004.ini
-FLEX_SETS_stiff := -s structure.rail_Iv=3.217e-1 -s structure.rail_Il=5.24e-2 \
-    -s structure.rail_J=2.47e-2 -s structure.pad_kv=6.5e11 -s structure.pad_kl=1.5e11 \
-    -s structure.pad_kx=2e11 -s structure.pad_kt=1e9 -s structure.ballast_kv=4.953e11 \
-    -s structure.ballast_kl=5e11
+FLEX_SETS_stiff := -p data/tracks/ballasted-stiffened-1e4.ini
 FLEX_TSV    := $(FLEX_TYPES:%=$(FIGDIR)/flexsweep_%.tsv)
 FIGURES     += $(PLOTDIR)/flex_transmissibility.$(FORMAT)
 

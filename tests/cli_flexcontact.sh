@@ -41,9 +41,7 @@ SINE="-s run.speed_kmh=100 -s irregularity.type=sine -s irregularity.frequency_h
   -s irregularity.start=22.5 -s irregularity.ramp_length=2 -s track.rail_ky=4e9 -s integrator.rtol=1e-8
   -s integrator.atol=1e-11 -s output.rate_hz=1000"
 STIFF="-s structure.type=ballasted -s structure.length=48 -s structure.coupling=contact -s structure.start=22
-  -s run.duration=0.5 -s structure.rail_Iv=3.217e-1 -s structure.rail_Il=5.24e-2 -s structure.rail_J=2.47e-2
-  -s structure.pad_kv=6.5e11 -s structure.pad_kl=1.5e11 -s structure.pad_kx=2e11 -s structure.pad_kt=1e9
-  -s structure.ballast_kv=4.953e11 -s structure.ballast_kl=5e11"
+  -s run.duration=0.5 -p data/tracks/ballasted-stiffened-1e4.ini"
 # compare FLEX RIGID: n, max |dQ| / Q0, max |dy| / max |y|, max |Q - Q0|
 compare() {
   awk -F'\t' 'FNR == 1 { f++; h = 0 } /^#/ { next } !h++ { for (i = 1; i <= NF; i++) k[$i] = i; next }

@@ -12,10 +12,7 @@ verdict() { if [ $? -eq 0 ]; then ok "$1"; else notok "$1"; fi; }
 # rigid model's massless rail springs 100 times stiffer, its tolerances
 # tightened); short measurements (settling 0.5 s, windows of 0.3 s).
 STIFF="-s track.rail_ky=4e9 -s integrator.rtol=1e-8 -s integrator.atol=1e-11
-  -s structure.rail_Iv=3.217e-1 -s structure.rail_Il=5.24e-2 -s structure.rail_J=2.47e-2
-  -s structure.pad_kv=6.5e11 -s structure.pad_kl=1.5e11 -s structure.pad_kx=2e11
-  -s structure.pad_kt=1e9 -s structure.ballast_kv=4.953e11 -s structure.ballast_kl=5e11
-  -s sweep.settle_s=0.5 -s sweep.window_s=0.3"
+  -p data/tracks/ballasted-stiffened-1e4.ini -s sweep.settle_s=0.5 -s sweep.window_s=0.3"
 FLEX="-s structure.type=ballasted -s structure.coupling=contact"
 
 # compare A B COLS TOL: every row's columns COLS (comma list) of A within the
